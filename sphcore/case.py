@@ -20,11 +20,13 @@ import yaml
 Point = tuple[float, float]
 Box = tuple[Point, Point]  # ((xmin, zmin), (xmax, zmax))
 
-KERNELS = ("cubic_spline", "wendland_c2")
-VISCOSITY_MODELS = ("laminar_sps", "laminar", "artificial")
-FILTER_MODELS = ("mls", "shepard", "none")
-DIFFUSION_MODELS = ("none", "molteni", "fourtakas")
-PROBE_KINDS = ("surface", "pressure", "force")
+from .registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, PROBE_KIND, VISCOSITY
+
+KERNELS = KERNEL.names
+VISCOSITY_MODELS = VISCOSITY.names
+FILTER_MODELS = DENSITY_FILTER.names
+DIFFUSION_MODELS = DENSITY_DIFFUSION.names
+PROBE_KINDS = PROBE_KIND.names
 FIXED_FRAME = "fixed"
 TOL = 1e-9  # slack for lattice and box comparisons, as a fraction of dx
 

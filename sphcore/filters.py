@@ -11,7 +11,7 @@ rho_i = sum_j m_j W_ij / sum_j V_j W_ij, and counts the fallback.
 from numba import njit, prange
 
 from .kernels import kernel_w
-from .neighbours import GI_NCX, N_SEGMENTS, segment
+from .neighbours import N_SEGMENTS, cell_coords, segment, separation
 from .state import (CELL, DRHO, FLUID, FILTER_MLS, KIND, P_H, P_KALPHA, P_M, Q_FILTER, Q_KERNEL,
                     RHO, X, Z)
 
@@ -29,7 +29,6 @@ def filter_density(F, I, cell_start, g, gi, prm, iprm):
     x, z, rho = F[X], F[Z], F[RHO]
     out = F[DRHO]
     kind, cell = I[KIND], I[CELL]
-    ncx = gi[GI_NCX]
     w0 = kernel_w(kernel, 0.0, h, kalpha)
     fallback = 0
     for i in prange(n):
@@ -37,23 +36,17 @@ def filter_density(F, I, cell_start, g, gi, prm, iprm):
             out[i] = rho[i]
             continue
         xi, zi = x[i], z[i]
-        cx, cz = cell[i] % ncx, cell[i] // ncx
+        cx, cz = cell_coords(cell[i], gi)
         # moments of V_j W_ij (matrix A, scaled by h) and of m_j W_ij
         a0 = w0 * m / rho[i]
         a1 = a2 = a11 = a12 = a22 = 0.0
         s0 = w0 * m
         s1 = s2 = 0.0
         for seg in range(N_SEGMENTS):
-            ok, j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
-            if not ok:
-                continue
+            j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
             for j in range(j0, j1):
-                if j == i or kind[j] != FLUID:
-                    continue
-                dx = xi - x[j] - sx
-                dz = zi - z[j] - sz
-                r2 = dx * dx + dz * dz
-                if r2 >= h2x4:
+                dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
+                if j == i or kind[j] != FLUID or r2 >= h2x4:
                     continue
                 wij = kernel_w(kernel, r2 ** 0.5, h, kalpha)
                 xs, zs = dx * inv_h, dz * inv_h

@@ -12,8 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sphcore.case import TOL, Block, Body, Box, Case, CaseError, Tank, rotate_about
-
-FLUID, WALL, BODY = 0, 1, 2
+from sphcore.state import BODY, FLUID, WALL
 
 
 @dataclass

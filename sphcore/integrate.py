@@ -24,7 +24,8 @@ from .neighbours import G_LX, G_LZ, GI_PX, GI_PZ, counting_sort
 from .state import (AX, AZ, C_DT, C_DT_FIRST, C_DTLIM, C_FALLBACKS, C_STEP, C_T, CV, DRHO,
                     FILTER_NONE, FLUID, KIND, P_C0, P_CFL, P_DT_FIXED, P_GAMMA, P_H, P_MARGIN, P_NU,
                     P_RHO0, Q_FILTER,
-                    Q_FILTER_EVERY, Q_SPS, RHO, RHO0, U, U0, W, W0, X, X0, Z, Z0)
+                    Q_FILTER_EVERY, Q_VISC, RHO, RHO0, U, U0, VISC_LAMINAR_SPS, W, W0, X, X0,
+                    Z, Z0)
 
 
 @njit(cache=True)
@@ -95,7 +96,7 @@ def evaluate(F, I, cell_start, g, gi, prm, iprm):
     """EOS, interaction and SPS stress update; returns this evaluation's dt limit."""
     update_eos(F, prm)
     interact(F, I, cell_start, g, gi, prm, iprm)
-    if iprm[Q_SPS] != 0:
+    if iprm[Q_VISC] == VISC_LAMINAR_SPS:
         accept_sps_stress(F)
     return dt_limit(F, I, prm)
 

@@ -10,9 +10,9 @@ import math
 
 from numba import njit
 
-CUBIC_SPLINE = 0
-WENDLAND_C2 = 1
-KERNELS = {"cubic_spline": CUBIC_SPLINE, "wendland_c2": WENDLAND_C2}
+from .registry import KERNEL
+
+CUBIC_SPLINE, WENDLAND_C2 = KERNEL.code("cubic_spline"), KERNEL.code("wendland_c2")
 
 
 @njit(cache=True, inline="always")

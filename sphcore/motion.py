@@ -9,7 +9,7 @@ import math
 
 from numba import njit, prange
 
-from .state import BODY, BODY_KIND, KIND, PID, U, W, X, Z
+from .state import BODY, BODY_INDEX, KIND, PID, U, W, X, Z
 
 
 @njit(cache=True, inline="always")
@@ -52,10 +52,10 @@ def move_bodies(F, I, bodies, body_ref, t, lx, lz):
     nb = bodies.shape[0]
     if nb == 0:
         return
-    kind, body, pid = I[KIND], I[BODY], I[PID]
+    kind, body, pid = I[KIND], I[BODY_INDEX], I[PID]
     first = int(body_ref[0, 2])
     for i in prange(F.shape[1]):
-        if kind[i] != BODY_KIND:
+        if kind[i] != BODY:
             continue
         b = body[i]
         k = pid[i] - first

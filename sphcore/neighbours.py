@@ -130,31 +130,52 @@ def _permute_rows(F, I, perm, fscratch, iscratch):
 
 
 @njit(cache=True, inline="always")
+def cell_coords(c, gi):
+    """(cx, cz) of cell number c = cz * ncx + cx."""
+    return c % gi[GI_NCX], c // gi[GI_NCX]
+
+
+@njit(cache=True, inline="always")
 def segment(seg, cx, cz, cell_start, g, gi):
     """Segment `seg` (0 .. N_SEGMENTS - 1) of the block of cells within REACH of cell (cx, cz).
 
+    This and `separation` are the one neighbour iteration of every gather kernel:
+
+        for seg in range(N_SEGMENTS):
+            j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
+            for j in range(j0, j1):
+                dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
+
     Each row cz - REACH .. cz + REACH gives a contiguous run of cells (seg even) and, on a
     periodic x axis at the seam, a contiguous run of wrapped cells (seg odd). Returns
-    (ok, j0, j1, sx, sz): particles j0..j1-1, whose positions are to be shifted by (sx, sz)
-    (periodic images).
+    (j0, j1, sx, sz): particles j0..j1-1 (an empty range where the segment is outside the grid),
+    whose positions are to be shifted by (sx, sz) (periodic images).
     """
     ncx, ncz = gi[GI_NCX], gi[GI_NCZ]
     row = cz + seg // 2 - REACH
     sz = 0.0
     if row < 0 or row >= ncz:
         if gi[GI_PZ] == 0:
-            return False, 0, 0, 0.0, 0.0
+            return 0, 0, 0.0, 0.0
         sz = -g[G_LZ] if row < 0 else g[G_LZ]
         row = row + ncz if row < 0 else row - ncz
     base = row * ncx
     lo, hi = cx - REACH, cx + REACH
     if seg % 2 == 0:
         lo, hi = max(lo, 0), min(hi, ncx - 1)
-        return True, cell_start[base + lo], cell_start[base + hi + 1], 0.0, sz
+        return cell_start[base + lo], cell_start[base + hi + 1], 0.0, sz
     if gi[GI_PX] == 0:
-        return False, 0, 0, 0.0, 0.0
+        return 0, 0, 0.0, 0.0
     if lo < 0:
-        return True, cell_start[base + ncx + lo], cell_start[base + ncx], -g[G_LX], sz
+        return cell_start[base + ncx + lo], cell_start[base + ncx], -g[G_LX], sz
     if hi >= ncx:
-        return True, cell_start[base], cell_start[base + hi - ncx + 1], g[G_LX], sz
-    return False, 0, 0, 0.0, 0.0
+        return cell_start[base], cell_start[base + hi - ncx + 1], g[G_LX], sz
+    return 0, 0, 0.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def separation(xi, zi, xj, zj, sx, sz):
+    """r_ij of particle (or point) i and the periodic image (xj + sx, zj + sz): (dx, dz, r^2)."""
+    dx = xi - xj - sx
+    dz = zi - zj - sz
+    return dx, dz, dx * dx + dz * dz

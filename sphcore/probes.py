@@ -18,8 +18,9 @@ from numba import njit, prange
 
 from .eos import tait_pressure
 from .kernels import kernel_w
-from .neighbours import N_SEGMENTS, cell_xz, segment
-from .state import AX, AZ, BODY, BODY_KIND, FLUID, KIND, P_H, P_KALPHA, P_M, Q_KERNEL, RHO, X, Z
+from .neighbours import N_SEGMENTS, cell_xz, segment, separation
+from .state import (AX, AZ, BODY, BODY_INDEX, FLUID, KIND, P_B, P_GAMMA, P_H, P_KALPHA, P_M,
+                    P_RHO0, Q_KERNEL, RHO, X, Z)
 
 # phi at a still-water surface of the dx lattice (top particle dx/2 below it) is 0.50 for the
 # cubic spline (h = 1.3 dx); 0.40 reads the still level 0.18 dx above it (within dx/4,
@@ -28,26 +29,32 @@ SURFACE_THRESHOLD = 0.4
 
 
 @njit(cache=True, inline="always")
+def _fluid_sums(xp, zp, with_pressure, F, I, cell_start, g, gi, prm, iprm):
+    """(sum_j V_j W, sum_j V_j W P_j) over fluid particles j at the point (xp, zp); the second is
+    0 unless with_pressure."""
+    h, m, kalpha, kernel = prm[P_H], prm[P_M], prm[P_KALPHA], iprm[Q_KERNEL]
+    rho0, b, gamma = prm[P_RHO0], prm[P_B], prm[P_GAMMA]
+    h2x4 = 4.0 * h * h
+    kind, x, z = I[KIND], F[X], F[Z]
+    cx, cz = cell_xz(xp, zp, g, gi)
+    den = num = 0.0
+    for seg in range(N_SEGMENTS):
+        j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
+        for j in range(j0, j1):
+            r2 = separation(xp, zp, x[j], z[j], sx, sz)[2]
+            if kind[j] == FLUID and r2 < h2x4:
+                rho = F[RHO, j]
+                vw = m / rho * kernel_w(kernel, math.sqrt(r2), h, kalpha)
+                den += vw
+                if with_pressure:
+                    num += vw * tait_pressure(rho, rho0, b, gamma)
+    return den, num
+
+
+@njit(cache=True, inline="always")
 def _phi(xp, zp, F, I, cell_start, g, gi, prm, iprm):
     """Kernel sum phi = sum_j V_j W over fluid particles at (xp, zp)."""
-    h, m, kalpha, kernel = prm[P_H], prm[P_M], prm[P_KALPHA], iprm[Q_KERNEL]
-    h2x4 = 4.0 * h * h
-    kind = I[KIND]
-    cx, cz = cell_xz(xp, zp, g, gi)
-    phi = 0.0
-    for seg in range(N_SEGMENTS):
-        ok, j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
-        if not ok:
-            continue
-        for j in range(j0, j1):
-            if kind[j] != FLUID:
-                continue
-            dx = xp - F[X, j] - sx
-            dz = zp - F[Z, j] - sz
-            r2 = dx * dx + dz * dz
-            if r2 < h2x4:
-                phi += m / F[RHO, j] * kernel_w(kernel, math.sqrt(r2), h, kalpha)
-    return phi
+    return _fluid_sums(xp, zp, False, F, I, cell_start, g, gi, prm, iprm)[0]
 
 
 @njit(cache=True, parallel=True)
@@ -72,31 +79,11 @@ def surface_heights(xs, zlo, zhi, dz, threshold, F, I, cell_start, g, gi, prm, i
 
 
 @njit(cache=True, parallel=True)
-def point_pressures(points, rho0, b, gamma, F, I, cell_start, g, gi, prm, iprm):
+def point_pressures(points, F, I, cell_start, g, gi, prm, iprm):
     """Shepard-interpolated fluid pressure at each point (N/m^2)."""
-    h, m, kalpha, kernel = prm[P_H], prm[P_M], prm[P_KALPHA], iprm[Q_KERNEL]
-    h2x4 = 4.0 * h * h
-    kind = I[KIND]
     out = np.empty(points.shape[0])
     for k in prange(points.shape[0]):
-        xp, zp = points[k, 0], points[k, 1]
-        cx, cz = cell_xz(xp, zp, g, gi)
-        num = den = 0.0
-        for seg in range(N_SEGMENTS):
-            ok, j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
-            if not ok:
-                continue
-            for j in range(j0, j1):
-                if kind[j] != FLUID:
-                    continue
-                dx = xp - F[X, j] - sx
-                dzz = zp - F[Z, j] - sz
-                r2 = dx * dx + dzz * dzz
-                if r2 < h2x4:
-                    rho = F[RHO, j]
-                    vw = m / rho * kernel_w(kernel, math.sqrt(r2), h, kalpha)
-                    num += vw * tait_pressure(rho, rho0, b, gamma)
-                    den += vw
+        den, num = _fluid_sums(points[k, 0], points[k, 1], True, F, I, cell_start, g, gi, prm, iprm)
         out[k] = num / den if den > 0.0 else np.nan
     return out
 
@@ -105,9 +92,9 @@ def point_pressures(points, rho0, b, gamma, F, I, cell_start, g, gi, prm, iprm):
 def body_forces(F, I, n_bodies, m):
     """(n_bodies, 2) fluid force on each body, N per metre of width."""
     out = np.zeros((n_bodies, 2))
-    kind, body = I[KIND], I[BODY]
+    kind, body = I[KIND], I[BODY_INDEX]
     for i in range(F.shape[1]):
-        if kind[i] == BODY_KIND:
+        if kind[i] == BODY:
             out[body[i], 0] += m * F[AX, i]
             out[body[i], 1] += m * F[AZ, i]
     return out

@@ -80,8 +80,7 @@ class Recorder:
             elif p.kind == "pressure":
                 pts = np.array(p.points, dtype=np.float64).reshape(-1, 2)
                 pts[:, 0] = self.frame_x(p.frame, pts[:, 0])
-                rec.setdefault("p", []).append(point_pressures(
-                    pts, sim.prm[S.P_RHO0], sim.prm[S.P_B], sim.prm[S.P_GAMMA], *args))
+                rec.setdefault("p", []).append(point_pressures(pts, *args))
             else:
                 if forces is None:
                     forces = body_forces(sim.F, sim.I, len(sim.case.bodies), sim.prm[S.P_M])

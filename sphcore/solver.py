@@ -16,17 +16,13 @@ from . import state as S
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds
 from .integrate import advance, evaluate
-from .kernels import KERNELS, kernel_alpha
+from .kernels import kernel_alpha
 from .motion import body_displacement, move_bodies
-from .neighbours import GI_NCX, N_SEGMENTS, counting_sort, make_grid, segment
+from .neighbours import N_SEGMENTS, cell_coords, counting_sort, make_grid, segment, separation
+from .registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, VISCOSITY
 
 # extra cell side beyond 2h: the predictor may move a particle by at most margin / 2
 CELL_MARGIN_OVER_H = 0.1
-VISC_MODELS = {"laminar_sps": (S.VISC_LAMINAR, 1), "laminar": (S.VISC_LAMINAR, 0),
-               "artificial": (S.VISC_ARTIFICIAL, 0)}
-FILTERS = {"none": S.FILTER_NONE, "mls": S.FILTER_MLS, "shepard": S.FILTER_SHEPARD}
-DIFFUSIONS = {"none": S.DIFFUSION_NONE, "molteni": S.DIFFUSION_MOLTENI,
-              "fourtakas": S.DIFFUSION_FOURTAKAS}
 
 
 def gravity_magnitude(case):
@@ -46,8 +42,7 @@ def sound_speed(case, particles):
 def parameters(case, c0):
     """The float and integer parameter vectors of the numba kernels."""
     h = case.h_over_dx * case.dx
-    kernel = KERNELS[case.kernel]
-    visc, sps = VISC_MODELS[case.viscosity.model]
+    kernel = KERNEL.code(case.kernel)
     prm = np.zeros(S.N_PRM)
     prm[S.P_H] = h
     prm[S.P_M] = case.rho0 * case.dx ** 2
@@ -70,11 +65,10 @@ def parameters(case, c0):
     prm[S.P_PB] = case.eos.background_pressure
     iprm = np.zeros(S.N_IPRM, dtype=np.int64)
     iprm[S.Q_KERNEL] = kernel
-    iprm[S.Q_VISC] = visc
-    iprm[S.Q_SPS] = sps
-    iprm[S.Q_FILTER] = FILTERS[case.density_filter.model]
+    iprm[S.Q_VISC] = VISCOSITY.code(case.viscosity.model)
+    iprm[S.Q_FILTER] = DENSITY_FILTER.code(case.density_filter.model)
     iprm[S.Q_FILTER_EVERY] = case.density_filter.every
-    iprm[S.Q_DIFFUSION] = DIFFUSIONS[case.density_diffusion.model]
+    iprm[S.Q_DIFFUSION] = DENSITY_DIFFUSION.code(case.density_diffusion.model)
     return prm, iprm
 
 
@@ -88,7 +82,7 @@ def body_table(case):
 
 def body_reference(particles):
     """(n_body, 3) float64: x, z at t = 0 and id of each body particle (ids are contiguous)."""
-    ids = np.flatnonzero(particles.kind == S.BODY_KIND)
+    ids = np.flatnonzero(particles.kind == S.BODY)
     if ids.size and np.any(np.diff(ids) != 1):
         raise ValueError("body particles must be generated last and contiguously")
     ref = np.column_stack([particles.x[ids], particles.z[ids], ids.astype(np.float64)])
@@ -100,22 +94,17 @@ def _boundary_density(F, I, surface, cell_start, g, gi, prm):
     """Hydrostatic density of wet boundary particles from their nearest fluid neighbour's column."""
     h = prm[S.P_H]
     rho0, b, gamma, gmag = prm[S.P_RHO0], prm[S.P_B], prm[S.P_GAMMA], abs(prm[S.P_GZ])
-    kind, cell = I[S.KIND], I[S.CELL]
-    ncx = gi[GI_NCX]
+    kind, cell, x, z = I[S.KIND], I[S.CELL], F[S.X], F[S.Z]
     for i in range(F.shape[1]):
         if kind[i] == S.FLUID:
             continue
-        cx, cz = cell[i] % ncx, cell[i] // ncx
+        cx, cz = cell_coords(cell[i], gi)
         best, zs = 4.0 * h * h, np.nan
         for seg in range(N_SEGMENTS):
-            ok, j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
-            if not ok:
-                continue
+            j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
             for j in range(j0, j1):
-                if kind[j] != S.FLUID:
-                    continue
-                r2 = (F[S.X, i] - F[S.X, j] - sx) ** 2 + (F[S.Z, i] - F[S.Z, j] - sz) ** 2
-                if r2 < best:
+                r2 = separation(x[i], z[i], x[j], z[j], sx, sz)[2]
+                if kind[j] == S.FLUID and r2 < best:
                     best, zs = r2, surface[j]
         F[S.RHO, i] = rho0
         if zs == zs and zs > F[S.Z, i]:
@@ -154,7 +143,7 @@ class Simulation:
                           case.periodic_z)
         F, I = S.allocate(n)
         F[S.X], F[S.Z] = particles.x, particles.z
-        I[S.KIND], I[S.BODY], I[S.PID] = particles.kind, particles.body, np.arange(n)
+        I[S.KIND], I[S.BODY_INDEX], I[S.PID] = particles.kind, particles.body, np.arange(n)
         fluid = particles.kind == S.FLUID
         depth = np.where(fluid, particles.surface_z - particles.z, 0.0)
         F[S.RHO] = hydrostatic_density(np.maximum(depth, 0.0), case.rho0, prm[S.P_B],
@@ -167,7 +156,7 @@ class Simulation:
                   cursor=np.zeros(ncell, dtype=np.int32),
                   work=(np.zeros(n, dtype=np.int32), np.zeros(n), np.zeros(n, dtype=np.int32)),
                   counts={"fluid": int(fluid.sum()), "wall": int((particles.kind == S.WALL).sum()),
-                          "body": int((particles.kind == S.BODY_KIND).sum())})
+                          "body": int((particles.kind == S.BODY).sum())})
         sim.clock[S.C_DTLIM] = np.inf
         surface = np.where(fluid, particles.surface_z, np.nan)
         sim.sort()

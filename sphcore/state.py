@@ -7,6 +7,8 @@ take these two arrays and read rows by the constant indices below.
 
 import numpy as np
 
+from .registry import DENSITY_DIFFUSION, DENSITY_FILTER, PARTICLE_KIND, VISCOSITY
+
 # float rows: state at the current stage, state at t^n (symplectic), rates, stresses
 X, Z, U, W, RHO = 0, 1, 2, 3, 4
 X0, Z0, U0, W0, RHO0 = 5, 6, 7, 8, 9
@@ -18,10 +20,11 @@ CV = 20                             # per particle max_j |h u_ij . r_ij / (r^2 +
 N_F_ROWS = 21
 
 # int rows
-KIND, BODY, PID, CELL = 0, 1, 2, 3  # kind (0 fluid, 1 wall, 2 body), body index, particle id, cell
+KIND, BODY_INDEX, PID, CELL = 0, 1, 2, 3  # particle kind, index of its body, particle id, cell
 N_I_ROWS = 4
 
-FLUID, WALL, BODY_KIND = 0, 1, 2
+# particle kinds (registry.PARTICLE_KIND); numba reads these globals as compile-time constants
+FLUID, WALL, BODY = (PARTICLE_KIND.code(k) for k in ("fluid", "wall", "body"))
 
 # rows that carry information from one step to the next (the rest is recomputed)
 PERSISTENT_F_ROWS = (X, Z, U, W, RHO, TXX, TXZ, TZZ)
@@ -37,11 +40,13 @@ def allocate(n):
  P_CFL, P_SPS_DELTA, P_DT_FIXED, P_MARGIN, P_KALPHA, P_PB) = range(20)
 N_PRM = 20
 # integer parameter vector iprm
-Q_KERNEL, Q_VISC, Q_SPS, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION = range(6)
-N_IPRM = 6
-VISC_LAMINAR, VISC_ARTIFICIAL = 0, 1
-FILTER_NONE, FILTER_MLS, FILTER_SHEPARD = 0, 1, 2
-DIFFUSION_NONE, DIFFUSION_MOLTENI, DIFFUSION_FOURTAKAS = 0, 1, 2
+Q_KERNEL, Q_VISC, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION = range(5)
+N_IPRM = 5
+# option codes (registry), as compile-time constants of the kernels
+VISC_LAMINAR_SPS, VISC_ARTIFICIAL = VISCOSITY.code("laminar_sps"), VISCOSITY.code("artificial")
+FILTER_NONE, FILTER_MLS = DENSITY_FILTER.code("none"), DENSITY_FILTER.code("mls")
+DIFFUSION_NONE = DENSITY_DIFFUSION.code("none")
+DIFFUSION_FOURTAKAS = DENSITY_DIFFUSION.code("fourtakas")
 
 # clock vector: time, last dt, dt limit of the last corrector evaluation, step count, MLS
 # fallbacks, dt of the first step

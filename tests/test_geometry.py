@@ -9,7 +9,8 @@ import pytest
 import yaml
 
 from sphcore.case import CaseError, load_case, parse_case
-from sphcore.geometry import (BODY, FLUID, WALL, body_aft_point, body_points, build_particles, domain_bounds,
+from sphcore.state import BODY, FLUID, WALL
+from sphcore.geometry import (body_aft_point, body_points, build_particles, domain_bounds,
                               inside_body, lattice_axis)
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

@@ -11,7 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from sphcore.kernels import CUBIC_SPLINE, KERNELS, WENDLAND_C2, kernel_alpha, kernel_f, kernel_w
+from sphcore.kernels import CUBIC_SPLINE, WENDLAND_C2, kernel_alpha, kernel_f, kernel_w
+from sphcore.registry import KERNEL
 
 H = 0.026  # any h: the checks are scale free
 
@@ -38,7 +39,7 @@ def reference_w(name, q, h=H):
 @pytest.mark.parametrize("name", ["cubic_spline", "wendland_c2"])
 def test_kernel_matches_design_formula(name):
     q = np.linspace(0.0, 2.5, 251)
-    got, ref = w_of(KERNELS[name], q * H), reference_w(name, q)
+    got, ref = w_of(KERNEL.code(name), q * H), reference_w(name, q)
     err = np.max(np.abs(got - ref)) / ref.max()
     assert err < 1e-14, f"{name}: max |W - W_design| / W(0) = {err:.2e} (tolerance 1e-14)"
 
@@ -47,7 +48,7 @@ def test_kernel_matches_design_formula(name):
 def test_normalisation(name):
     """2 pi int_0^2h W(r) r dr = 1; W r is a polynomial of degree <= 6 on [0, h] and [h, 2h],
     so 12-point Gauss-Legendre on each piece is exact."""
-    kernel = KERNELS[name]
+    kernel = KERNEL.code(name)
     x, wts = np.polynomial.legendre.leggauss(12)
     total = 0.0
     for a, b in ((0.0, H), (H, 2.0 * H)):
@@ -65,7 +66,7 @@ def test_normalisation(name):
 
 @pytest.mark.parametrize("name", ["cubic_spline", "wendland_c2"])
 def test_compact_support(name):
-    kernel = KERNELS[name]
+    kernel = KERNEL.code(name)
     q = np.array([2.0, 2.0 + 1e-12, 2.1, 3.0, 10.0])
     w, f = w_of(kernel, q * H), f_of(kernel, q * H)
     assert np.all(w == 0.0), f"{name}: W at q = {q} is {w} (must be exactly 0)"
@@ -77,7 +78,7 @@ def test_compact_support(name):
 @pytest.mark.parametrize("name", ["cubic_spline", "wendland_c2"])
 def test_gradient_is_dw_dr(name):
     """F r = dW/dr (central difference, step 1e-6 h) for 0 < q < 2, and F(0) is finite."""
-    kernel = KERNELS[name]
+    kernel = KERNEL.code(name)
     r = np.linspace(0.005, 1.995, 400) * H
     d = 1e-6 * H
     fd = (w_of(kernel, r + d) - w_of(kernel, r - d)) / (2.0 * d)
@@ -102,7 +103,7 @@ def test_lattice_sums(name, tol):
     """On the unit (dx) lattice with h = 1.3 dx: sum_j V_j W_ij and -sum_j V_j x_ij^2 F_ij are 1
     up to the lattice error (cubic spline 0.99995 and 1.0105; Wendland, wider and flatter at this
     h, 1.0105 and 0.974). A wrong alpha or a wrong factor in F is off by tens of %."""
-    kernel = KERNELS[name]
+    kernel = KERNEL.code(name)
     x, z = lattice()
     r = np.hypot(x, z)
     h = 1.3

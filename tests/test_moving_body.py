@@ -61,7 +61,7 @@ def piston(make_case):
         sim.advance(k * EVERY)
         t = sim.t
         pid = sim.I[S.PID]
-        body = sim.I[S.KIND] == S.BODY_KIND
+        body = sim.I[S.KIND] == S.BODY
         d = displacement(t)
         pos_err = max(np.max(np.abs(sim.F[S.X][body] - (p0.x[pid[body]] + d))),
                       np.max(np.abs(sim.F[S.Z][body] - p0.z[pid[body]])))

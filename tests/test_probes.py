@@ -111,8 +111,8 @@ def moving(make_case):
     rows = []
     for k in range(1, 21):
         sim.advance(0.02 * k)
-        probe = point_pressures(points, sim.prm[S.P_RHO0], sim.prm[S.P_B], sim.prm[S.P_GAMMA],
-                                sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm)
+        probe = point_pressures(points, sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm,
+                                sim.iprm)
         ref = shepard_pressure(sim, points)
         force = body_forces(sim.F, sim.I, 1, sim.prm[S.P_M])[0]
         fresh = sim.F.copy()

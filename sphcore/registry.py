@@ -1,0 +1,103 @@
+"""Every model option and particle kind, defined once.
+
+An `Option` is one choice of a case key: its case-file spelling, the integer the numba kernels
+switch on, and a one-line account with its source. A `Choice` is the ordered set of options of one
+key. The case schema, the case model, the solver's parameter vectors, the kernels' constants and
+the docs all read from here: adding a model means adding one `Option` here and its numba function
+(see docs/design.md, "Adding a model").
+"""
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Option:
+    """One choice: `name` as written in a case file, `code` as seen by the numba kernels."""
+
+    name: str
+    code: int
+    summary: str
+
+
+class Choice:
+    """The options of one case key, in the order the docs list them; the first is the default."""
+
+    def __init__(self, key: str, *options: Option):
+        codes = [o.code for o in options]
+        if len(set(codes)) != len(codes) or len({o.name for o in options}) != len(options):
+            raise ValueError(f"{key}: option names and codes must be unique")
+        self.key = key
+        self.options = options
+        self._by_name = {o.name: o for o in options}
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Case-file spellings, default first."""
+        return tuple(o.name for o in self.options)
+
+    @property
+    def default(self) -> str:
+        return self.options[0].name
+
+    def code(self, name: str) -> int:
+        """Integer code of the option spelled `name` (KeyError if unknown)."""
+        return self._by_name[name].code
+
+    def __getitem__(self, name: str) -> Option:
+        return self._by_name[name]
+
+    def __iter__(self):
+        return iter(self.options)
+
+
+KERNEL = Choice(
+    "kernel",
+    Option("cubic_spline", 0, "cubic spline, Monaghan & Lattanzio (1985); paper Eq. 5"),
+    Option("wendland_c2", 1, "Wendland C2 (Wendland 1995)"),
+)
+
+VISCOSITY = Choice(
+    "viscosity.model",
+    Option("laminar_sps", 0, "Lo & Shao (2002) laminar viscosity plus the SPS Smagorinsky stress, "
+                             "Dalrymple & Rogers (2006); paper Eq. 15-16"),
+    Option("laminar", 1, "Lo & Shao (2002) laminar viscosity alone"),
+    Option("artificial", 2, "Monaghan (1992) artificial viscosity"),
+)
+
+DENSITY_FILTER = Choice(
+    "density_filter.model",
+    Option("mls", 1, "moving-least-squares re-initialisation, Colagrossi & Landrini (2003); "
+                     "paper Eq. 12-13"),
+    Option("shepard", 2, "Shepard (zeroth-order) re-initialisation"),
+    Option("none", 0, "no re-initialisation"),
+)
+
+DENSITY_DIFFUSION = Choice(
+    "density_diffusion.model",
+    Option("none", 0, "no density diffusion (the paper's model)"),
+    Option("molteni", 1, "delta-SPH, Molteni & Colagrossi (2009)"),
+    Option("fourtakas", 2, "delta-SPH less its hydrostatic part, Fourtakas et al. (2019)"),
+)
+
+PARTICLE_KIND = Choice(
+    "kind",
+    Option("fluid", 0, "fluid particle: continuity, momentum, EOS"),
+    Option("wall", 1, "fixed dynamic-boundary particle (Dalrymple & Knio 2001)"),
+    Option("body", 2, "moving dynamic-boundary particle of a rigid body with prescribed motion"),
+)
+
+PROBE_KIND = Choice(
+    "probes[].kind",
+    Option("surface", 0, "free-surface gauge on vertical lines (kernel sum threshold)"),
+    Option("pressure", 1, "Shepard-interpolated pressure at points"),
+    Option("force", 2, "force of the fluid on a body, N per m of span"),
+)
+
+CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, PARTICLE_KIND, PROBE_KIND)
+
+
+def markdown_table(choice: Choice) -> str:
+    """The options of a choice as a Markdown table (for the docs)."""
+    rows = [f"| `{o.name}` | {o.code} | {o.summary} |" for o in choice]
+    return "\n".join([f"`{choice.key}` (default `{choice.default}`)", "",
+                      "| option | code | what |", "|---|---|---|", *rows])
