@@ -113,10 +113,10 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                     dwdx += gzx
                     dwdz += gzz
                 if diffusion != DIFFUSION_NONE and fluid_j:
-                    hyd = 0.0
+                    drho_ji = rhoj - rhoi
                     if diffusion == DIFFUSION_FOURTAKAS:
-                        hyd = hydrostatic_density_difference(rho0, hydro, gamma, dz)
-                    drho += density_diffusion(ddt, rhoi, rhoj, hyd, mf, inv_rhoj)
+                        drho_ji -= hydrostatic_density_difference(rho0, hydro, gamma, dz)
+                    drho -= density_diffusion(ddt, drho_ji, mf, inv_rhoj)
         F[DRHO, i] = drho
         F[CV, i] = cvmax
         F[AX, i] = ax + gx if fluid_i else ax

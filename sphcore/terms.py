@@ -73,12 +73,12 @@ def sps_stress(dudx, dudz, dwdx, dwdz, cs_d2, ci_d2):
 
 
 @njit(cache=True, inline="always")
-def density_diffusion(ddt, rho_i, rho_j, hydrostatic_ji, mf, inv_rho_j):
-    """d rho_i/dt term of delta-SPH: delta h c0 psi_ij . nabla_i W_ij V_j, psi_ij = 2 (rho_j -
-    rho_i - rho_ji^H) r_ji / r^2 (Molteni & Colagrossi 2009; rho_ji^H the hydrostatic difference
-    of Fourtakas et al. 2019, else 0), ddt = delta h c0. As r_ji . r_ij F / r^2 = -F, the term is
-    -2 ddt (rho_j - rho_i - rho_ji^H) m_j F / rho_j."""
-    return -(ddt * 2.0 * (rho_j - rho_i - hydrostatic_ji) * mf * inv_rho_j)
+def density_diffusion(ddt, drho_ji, mf, inv_rho_j):
+    """-(d rho_i/dt) term of delta-SPH, delta h c0 psi_ij . nabla_i W_ij V_j with psi_ij =
+    2 drho_ji r_ji / r^2 (Molteni & Colagrossi 2009), drho_ji = rho_j - rho_i, less the hydrostatic
+    difference rho_ji^H for Fourtakas et al. (2019); ddt = delta h c0. As r_ji . r_ij F / r^2 = -F,
+    the term is -2 ddt drho_ji m_j F / rho_j; the caller subtracts what this returns."""
+    return ddt * 2.0 * drho_ji * mf * inv_rho_j
 
 
 @njit(cache=True, inline="always")
