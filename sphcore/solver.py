@@ -182,6 +182,10 @@ class Simulation:
         return float(self.clock[S.C_T])
 
     @property
+    def dt(self):
+        return float(self.clock[S.C_DT])
+
+    @property
     def step(self):
         return int(self.clock[S.C_STEP])
 

@@ -181,7 +181,7 @@ def test_integrity_and_write_errors(tmp_path, capsys, monkeypatch):
         open_result(out, "0" * 64)
     before = out.read_bytes()
     # disk full in the middle of the run: one line, exit 1, the earlier result untouched
-    import sphcore.run as run_module
+    import sphcore.callbacks as run_module
 
     def full(*args, **kwargs):
         raise OSError(28, "No space left on device", str(out) + ".work/snapshots/00001.h5")
