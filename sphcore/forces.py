@@ -19,11 +19,13 @@ from .neighbours import N_SEGMENTS, cell_coords, segment, separation
 from .state import (AX, AZ, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DRHO, FLUID, KIND,
                     NTXX, NTXZ, NTZZ, P_ALPHA, P_B, P_C0, P_CI, P_CS, P_DELTA, P_ETA2, P_GAMMA,
                     P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB, P_RHO0, P_SPS_DELTA, PRHO2,
-                    Q_DIFFUSION, Q_KERNEL, Q_VISC, RHO, TXX, TXZ, TZZ, U, VISC_ARTIFICIAL,
-                    VISC_LAMINAR_SPS, W, X, Z)
-from .terms import (artificial_viscosity, continuity_rate, convective_dt_term, density_diffusion,
-                    hydrostatic_density_difference, laminar_viscosity, pressure_acceleration,
-                    sps_stress, sps_stress_divergence, velocity_gradient)
+                    Q_DIFFUSION, Q_KERNEL, Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX,
+                    TXZ, TZZ, U, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, X, Z)
+from .shifting import surface_projected_gradient
+from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
+                    convective_dt_term, density_diffusion, hydrostatic_density_difference,
+                    laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
+                    sps_stress_divergence, velocity_gradient)
 
 
 @njit(cache=True, parallel=True, fastmath=True)
@@ -47,6 +49,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     artificial = iprm[Q_VISC] == VISC_ARTIFICIAL
     sps = iprm[Q_VISC] == VISC_LAMINAR_SPS
     diffusion = iprm[Q_DIFFUSION]
+    shifting = iprm[Q_SHIFTING] != SHIFTING_NONE
     ddt = prm[P_DELTA] * h * c0
     rho0, b, gamma = prm[P_RHO0], prm[P_B], prm[P_GAMMA]
     hydro = rho0 * abs(prm[P_GZ]) / b
@@ -67,6 +70,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
         cx, cz = cell_coords(cell[i], gi)
         ax = az = drho = cvmax = 0.0
         dudx = dudz = dwdx = dwdz = 0.0
+        gcx = gcz = nfx = nfz = div_r = 0.0
         for seg in range(N_SEGMENTS):
             j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
             for j in range(j0, j1):
@@ -112,6 +116,14 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                     dudz += gxz
                     dwdx += gzx
                     dwdz += gzz
+                if shifting:
+                    cgx, cgz = concentration_gradient(mf * inv_rhoj, dx, dz)
+                    gcx += cgx
+                    gcz += cgz
+                    div_r += position_divergence(mf * inv_rhoj, r2)
+                    if fluid_j:
+                        nfx += cgx
+                        nfz += cgz
                 if diffusion != DIFFUSION_NONE and fluid_j:
                     drho_ji = rhoj - rhoi
                     if diffusion == DIFFUSION_FOURTAKAS:
@@ -121,6 +133,8 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
         F[CV, i] = cvmax
         F[AX, i] = ax + gx if fluid_i else ax
         F[AZ, i] = az + gz if fluid_i else az
+        if shifting and fluid_i:
+            F[SHX, i], F[SHZ, i] = surface_projected_gradient(gcx, gcz, nfx, nfz, div_r)
         if sps and fluid_i:
             F[NTXX, i], F[NTXZ, i], F[NTZZ, i] = sps_stress(dudx, dudz, dwdx, dwdz, cs_d2, ci_d2)
         else:

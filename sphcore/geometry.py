@@ -90,6 +90,57 @@ def build_particles(case: Case) -> Particles:
     )
 
 
+def ghost_vectors(case: Case, particles: Particles) -> np.ndarray:
+    """(n, 2): for each boundary particle the vector to its mDBC ghost node, twice the vector to
+    the nearest point of the wall face (English et al. 2022); zero for fluid.
+
+    The face of a tank is its inner box (a particle off a corner mirrors through the corner); of
+    a block or a body, the nearest face of its (trimmed) outer box, seen from inside. Walls are
+    matched in case order, each particle to the first shape that holds it.
+    """
+    out = np.zeros((particles.x.size, 2))
+    x, z, slack = particles.x, particles.z, TOL * case.dx
+    free = particles.kind == WALL
+    for wall in case.walls:
+        if isinstance(wall, Tank):
+            boxes = wall.wall_boxes(case.dx, case.x_period, case.z_period)
+            held = np.zeros(x.size, dtype=bool)
+            for box in boxes:
+                held |= _in_box_mask(x, z, box, slack)
+            mine = free & held
+            (x0, z0), (x1, z1) = wall.box
+            cx = x if case.periodic_x else np.clip(x, x0, x1)
+            cz = z if case.periodic_z else np.clip(z, z0, z1)
+            out[mine] = np.column_stack([cx - x, cz - z])[mine]
+        else:
+            mine = free & _in_box_mask(x, z, wall.box, slack)
+            out[mine] = _to_nearest_face(x[mine], z[mine], wall.box)
+        free &= ~mine
+    for k, body in enumerate(case.bodies):
+        mine = (particles.kind == BODY) & (particles.body == k)
+        u, w = rotate_about(x[mine], z[mine], body.pivot, -body.rotation_rad)
+        v = _to_nearest_face(u, w, body.box)
+        vx, vz = rotate_about(v[:, 0], v[:, 1], (0.0, 0.0), body.rotation_rad)
+        out[mine] = np.column_stack([vx, vz])
+    return 2.0 * out
+
+
+def _in_box_mask(x, z, box: Box, slack: float) -> np.ndarray:
+    """Mask of the points inside box grown by slack."""
+    (x0, z0), (x1, z1) = box
+    return (x >= x0 - slack) & (x <= x1 + slack) & (z >= z0 - slack) & (z <= z1 + slack)
+
+
+def _to_nearest_face(x, z, box: Box) -> np.ndarray:
+    """(n, 2) vectors from points inside box to the nearest point of its boundary."""
+    (x0, z0), (x1, z1) = box
+    d = np.column_stack([x - x0, x1 - x, z - z0, z1 - z])
+    face = np.argmin(d, axis=1)
+    dist = d[np.arange(d.shape[0]), face]
+    direction = np.array([[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]])[face]
+    return direction * dist[:, None]
+
+
 def domain_bounds(case: Case, headroom: bool = True) -> tuple[float, float, float, float]:
     """(xmin, xmax, zmin, zmax) holding every particle over the run, plus 2h.
 
@@ -161,8 +212,7 @@ def _fluid_points(case: Case, bx: np.ndarray, bz: np.ndarray):
 
 def _in_box(x: np.ndarray, z: np.ndarray, box: Box, margin: float):
     """The points inside box grown by margin."""
-    (x0, z0), (x1, z1) = box
-    sel = (x >= x0 - margin) & (x <= x1 + margin) & (z >= z0 - margin) & (z <= z1 + margin)
+    sel = _in_box_mask(x, z, box, margin)
     return x[sel], z[sel]
 
 

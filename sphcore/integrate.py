@@ -19,13 +19,14 @@ from numba import njit, prange
 from .eos import tait_sound_speed
 from .filters import filter_density
 from .forces import accept_sps_stress, interact, update_eos
+from .mdbc import mdbc_density
 from .motion import move_bodies
 from .neighbours import G_LX, G_LZ, GI_PX, GI_PZ, counting_sort
-from .state import (AX, AZ, C_DT, C_DT_FIRST, C_DTLIM, C_FALLBACKS, C_STEP, C_T, CV, DRHO,
-                    FILTER_NONE, FLUID, KIND, P_C0, P_CFL, P_DT_FIXED, P_GAMMA, P_H, P_MARGIN, P_NU,
-                    P_RHO0, Q_FILTER,
-                    Q_FILTER_EVERY, Q_VISC, RHO, RHO0, U, U0, VISC_LAMINAR_SPS, W, W0, X, X0,
-                    Z, Z0)
+from .shifting import shift_positions
+from .state import (AX, AZ, BOUNDARY_MDBC, C_DT, C_DT_FIRST, C_DTLIM, C_FALLBACKS, C_STEP, C_T, CV,
+                    DRHO, FILTER_NONE, FLUID, KIND, P_C0, P_CFL, P_DT_FIXED, P_GAMMA, P_H, P_MARGIN,
+                    P_NU, P_RHO0, Q_BOUNDARY, Q_FILTER, Q_FILTER_EVERY, Q_SHIFTING, Q_VISC, RHO,
+                    RHO0, SHIFTING_NONE, U, U0, VISC_LAMINAR_SPS, W, W0, X, X0, Z, Z0)
 
 
 @njit(cache=True)
@@ -93,7 +94,10 @@ def corrector(F, I, dt, rho0):
 
 @njit(cache=True)
 def evaluate(F, I, cell_start, g, gi, prm, iprm):
-    """EOS, interaction and SPS stress update; returns this evaluation's dt limit."""
+    """mDBC boundary densities, EOS, interaction and SPS stress update; returns this
+    evaluation's dt limit."""
+    if iprm[Q_BOUNDARY] == BOUNDARY_MDBC:
+        mdbc_density(F, I, cell_start, g, gi, prm, iprm)
     update_eos(F, prm)
     interact(F, I, cell_start, g, gi, prm, iprm)
     if iprm[Q_VISC] == VISC_LAMINAR_SPS:
@@ -129,6 +133,8 @@ def advance(F, I, work, cell_start, cursor, g, gi, prm, iprm, bodies, body_ref, 
         move_bodies(F, I, bodies, body_ref, t + 0.5 * dt, lx, lz)
         clock[C_DTLIM] = evaluate(F, I, cell_start, g, gi, prm, iprm)
         corrector(F, I, dt, rho0)
+        if iprm[Q_SHIFTING] != SHIFTING_NONE:
+            shift_positions(F, I, dt, prm)
         move_bodies(F, I, bodies, body_ref, t + dt, lx, lz)
         clock[C_T] = t + dt
         clock[C_DT] = dt

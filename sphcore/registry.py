@@ -79,6 +79,21 @@ DENSITY_DIFFUSION = Choice(
     Option("fourtakas", 2, "delta-SPH less its hydrostatic part, Fourtakas et al. (2019)"),
 )
 
+BOUNDARY = Choice(
+    "boundary.model",
+    Option("dbc", 0, "dynamic boundary particles, Dalrymple & Knio (2001), Crespo et al. (2007): "
+                     "density by continuity (the paper's model)"),
+    Option("mdbc", 1, "modified DBC, English et al. (2022): density extrapolated from a ghost "
+                      "node mirrored across the wall face"),
+)
+
+SHIFTING = Choice(
+    "shifting.model",
+    Option("none", 0, "no particle shifting (the paper's model)"),
+    Option("fickian", 1, "Fickian shifting, Lind et al. (2012), Skillen et al. (2013), normal "
+                         "component removed at the free surface"),
+)
+
 PARTICLE_KIND = Choice(
     "kind",
     Option("fluid", 0, "fluid particle: continuity, momentum, EOS"),
@@ -93,7 +108,8 @@ PROBE_KIND = Choice(
     Option("force", 2, "force of the fluid on a body, N per m of span"),
 )
 
-CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, PARTICLE_KIND, PROBE_KIND)
+CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, BOUNDARY, SHIFTING, PARTICLE_KIND,
+           PROBE_KIND)
 
 
 def markdown_table(choice: Choice) -> str:

@@ -14,12 +14,12 @@ from numba import njit
 
 from . import state as S
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
-from .geometry import body_aft_point, build_particles, domain_bounds
+from .geometry import body_aft_point, build_particles, domain_bounds, ghost_vectors
 from .integrate import advance, evaluate
 from .kernels import kernel_alpha
 from .motion import body_displacement, move_bodies
 from .neighbours import N_SEGMENTS, cell_coords, counting_sort, make_grid, segment, separation
-from .registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, VISCOSITY
+from .registry import BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, SHIFTING, VISCOSITY
 
 # extra cell side beyond 2h: the predictor may move a particle by at most margin / 2
 CELL_MARGIN_OVER_H = 0.1
@@ -63,12 +63,15 @@ def parameters(case, c0):
     prm[S.P_MARGIN] = CELL_MARGIN_OVER_H * h
     prm[S.P_KALPHA] = kernel_alpha(kernel, h)
     prm[S.P_PB] = case.eos.background_pressure
+    prm[S.P_SHIFT_A] = 2.0
     iprm = np.zeros(S.N_IPRM, dtype=np.int64)
     iprm[S.Q_KERNEL] = kernel
     iprm[S.Q_VISC] = VISCOSITY.code(case.viscosity.model)
     iprm[S.Q_FILTER] = DENSITY_FILTER.code(case.density_filter.model)
     iprm[S.Q_FILTER_EVERY] = case.density_filter.every
     iprm[S.Q_DIFFUSION] = DENSITY_DIFFUSION.code(case.density_diffusion.model)
+    iprm[S.Q_BOUNDARY] = BOUNDARY.code("dbc")
+    iprm[S.Q_SHIFTING] = SHIFTING.code("none")
     return prm, iprm
 
 
@@ -143,6 +146,7 @@ class Simulation:
                           case.periodic_z)
         F, I = S.allocate(n)
         F[S.X], F[S.Z] = particles.x, particles.z
+        F[S.GHX], F[S.GHZ] = ghost_vectors(case, particles).T
         I[S.KIND], I[S.BODY_INDEX], I[S.PID] = particles.kind, particles.body, np.arange(n)
         fluid = particles.kind == S.FLUID
         depth = np.where(fluid, particles.surface_z - particles.z, 0.0)

@@ -7,7 +7,7 @@ take these two arrays and read rows by the constant indices below.
 
 import numpy as np
 
-from .registry import DENSITY_DIFFUSION, DENSITY_FILTER, PARTICLE_KIND, VISCOSITY
+from .registry import BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, PARTICLE_KIND, SHIFTING, VISCOSITY
 
 # float rows: state at the current stage, state at t^n (symplectic), rates, stresses
 X, Z, U, W, RHO = 0, 1, 2, 3, 4
@@ -17,7 +17,9 @@ TXX, TXZ, TZZ = 13, 14, 15          # SPS stress over density, tau / rho (lagged
 NTXX, NTXZ, NTZZ = 16, 17, 18       # SPS stress gathered in the current evaluation
 PRHO2 = 19                          # P / rho^2, from the EOS before each evaluation
 CV = 20                             # per particle max_j |h u_ij . r_ij / (r^2 + eta^2)|
-N_F_ROWS = 21
+GHX, GHZ = 21, 22                   # boundary: vector to its mDBC ghost node (fixed, rides along)
+SHX, SHZ = 23, 24                   # fluid: shifting gradient of the last evaluation (per unit D)
+N_F_ROWS = 25
 
 # int rows
 KIND, BODY_INDEX, PID, CELL = 0, 1, 2, 3  # particle kind, index of its body, particle id, cell
@@ -27,7 +29,7 @@ N_I_ROWS = 4
 FLUID, WALL, BODY = (PARTICLE_KIND.code(k) for k in ("fluid", "wall", "body"))
 
 # rows that carry information from one step to the next (the rest is recomputed)
-PERSISTENT_F_ROWS = (X, Z, U, W, RHO, TXX, TXZ, TZZ)
+PERSISTENT_F_ROWS = (X, Z, U, W, RHO, TXX, TXZ, TZZ, GHX, GHZ)
 
 
 def allocate(n):
@@ -37,16 +39,18 @@ def allocate(n):
 
 # float parameter vector prm
 (P_H, P_M, P_RHO0, P_B, P_GAMMA, P_C0, P_NU, P_CS, P_CI, P_ALPHA, P_DELTA, P_ETA2, P_GX, P_GZ,
- P_CFL, P_SPS_DELTA, P_DT_FIXED, P_MARGIN, P_KALPHA, P_PB) = range(20)
-N_PRM = 20
+ P_CFL, P_SPS_DELTA, P_DT_FIXED, P_MARGIN, P_KALPHA, P_PB, P_SHIFT_A) = range(21)
+N_PRM = 21
 # integer parameter vector iprm
-Q_KERNEL, Q_VISC, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION = range(5)
-N_IPRM = 5
+Q_KERNEL, Q_VISC, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION, Q_BOUNDARY, Q_SHIFTING = range(7)
+N_IPRM = 7
 # option codes (registry), as compile-time constants of the kernels
 VISC_LAMINAR_SPS, VISC_ARTIFICIAL = VISCOSITY.code("laminar_sps"), VISCOSITY.code("artificial")
 FILTER_NONE, FILTER_MLS = DENSITY_FILTER.code("none"), DENSITY_FILTER.code("mls")
 DIFFUSION_NONE = DENSITY_DIFFUSION.code("none")
 DIFFUSION_FOURTAKAS = DENSITY_DIFFUSION.code("fourtakas")
+BOUNDARY_MDBC = BOUNDARY.code("mdbc")
+SHIFTING_NONE = SHIFTING.code("none")
 
 # clock vector: time, last dt, dt limit of the last corrector evaluation, step count, MLS
 # fallbacks, dt of the first step

@@ -93,3 +93,17 @@ def convective_dt_term(h, udotr, inv_re):
     """|h u_ij . r_ij / (r^2 + eta^2)|: the viscous/convective part of the dt_cv limit
     (Monaghan & Kos 1999)."""
     return h * abs(udotr) * inv_re
+
+
+@njit(cache=True, inline="always")
+def concentration_gradient(vf, dx, dz):
+    """Term of the particle-concentration gradient grad C_i = sum_j V_j nabla_i W_ij, vf = V_j F_ij
+    (Lind et al. 2012), pointing towards the neighbours."""
+    return vf * dx, vf * dz
+
+
+@njit(cache=True, inline="always")
+def position_divergence(vf, r2):
+    """Term of div r_i = -sum_j V_j r_ij . nabla_i W_ij, vf = V_j F_ij: about 2 inside a 2D fluid,
+    less at a free surface (Lind et al. 2012)."""
+    return -vf * r2
