@@ -1,0 +1,160 @@
+"""Cross checks on a schema-valid case that JSON Schema cannot express.
+
+Ordered boxes and intervals, wave amplitudes below their box height, unique names, probe frames
+and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, fluid
+inside tanks, bodies clear of walls, an initial field not combined with box velocities. Each
+refusal is a one-line CaseError; a body is named bodies[i] (name).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .model import FIXED_FRAME, TOL, Box, Case, CaseError, ForceProbe, Tank, body_key
+
+
+def check_case(case: Case) -> None:
+    """Raise the CaseError of the first failed check."""
+    _check_boxes(case)
+    _check_names(case)
+    _check_periodic(case)
+    _check_fluid(case)
+    _check_bodies_clear_of_walls(case)
+    _check_initial(case)
+
+
+def _boxes(case: Case):
+    """(dotted key, box) of every box in the case, in file order."""
+    yield from ((f"fluid[{k}].box", f.box) for k, f in enumerate(case.fluid))
+    for k, wall in enumerate(case.walls):
+        yield f"walls[{k}].{'tank' if isinstance(wall, Tank) else 'block'}.box", wall.box
+    yield from ((f"{body_key(i, b.name)}.box", b.box) for i, b in enumerate(case.bodies))
+    if case.domain is not None:
+        yield "domain", case.domain
+
+
+def _check_boxes(case: Case) -> None:
+    """Every box has xmax > xmin and zmax > zmin; probe intervals run upwards; waves are small."""
+    for key, ((x0, z0), (x1, z1)) in _boxes(case):
+        if x1 <= x0 or z1 <= z0:
+            raise CaseError(key, f"empty or inverted box {[[x0, z0], [x1, z1]]}",
+                            "write [[xmin, zmin], [xmax, zmax]] with xmax > xmin and zmax > zmin")
+    for i, probe in enumerate(case.probes):
+        lo, hi = getattr(probe, "z", (0.0, 1.0))
+        if hi <= lo:
+            raise CaseError(f"probes[{i}].z", f"expected [zlo, zhi] with zlo < zhi, got [{lo:g}, {hi:g}]",
+                            "put the lower end first")
+    for k, fluid in enumerate(case.fluid):
+        (_, z0), (_, z1) = fluid.box
+        if fluid.wave is not None and abs(fluid.wave.amplitude) >= z1 - z0:
+            raise CaseError(f"fluid[{k}].wave.amplitude", f"|amplitude| {abs(fluid.wave.amplitude):g} m is not "
+                            f"below the box height {z1 - z0:g} m", "use a small amplitude (linear waves)")
+
+
+def _check_unique(names: list[str], section: str, key) -> None:
+    for i, name in enumerate(names):
+        if name in names[:i]:
+            raise CaseError(f"{key(i, name)}.name", f"duplicate name {name!r} (also {section}[{names.index(name)}])",
+                            f"give every entry of {section} its own name")
+
+
+def _check_names(case: Case) -> None:
+    """Body and probe names are unique; probe frames and force bodies name existing bodies."""
+    bodies = [b.name for b in case.bodies]
+    _check_unique(bodies, "bodies", body_key)
+    _check_unique([p.name for p in case.probes], "probes", lambda i, _: f"probes[{i}]")
+    if FIXED_FRAME in bodies:
+        i = bodies.index(FIXED_FRAME)
+        raise CaseError(f"{body_key(i, FIXED_FRAME)}.name", f"{FIXED_FRAME!r} is the name of the fixed frame",
+                        "rename the body")
+    for i, probe in enumerate(case.probes):
+        attr = "body" if isinstance(probe, ForceProbe) else "frame"
+        target = getattr(probe, attr)
+        if target not in bodies and not (attr == "frame" and target == FIXED_FRAME):
+            allowed = bodies if attr == "body" else [FIXED_FRAME, *bodies]
+            raise CaseError(f"probes[{i}].{attr}", f"no body named {target!r}",
+                            f"use one of: {', '.join(allowed) or '(no bodies defined)'}")
+
+
+def _box_inside(inner: Box, outer: Box, slack: float) -> bool:
+    (a0, b0), (a1, b1) = inner
+    (c0, d0), (c1, d1) = outer
+    return a0 >= c0 - slack and b0 >= d0 - slack and a1 <= c1 + slack and b1 <= d1 + slack
+
+
+def _check_periodic(case: Case) -> None:
+    """A periodic axis needs a domain whose period is whole dx, matched by each tank."""
+    axes = [(axis, i) for axis, i, on in (("x", 0, case.periodic_x), ("z", 1, case.periodic_z)) if on]
+    if axes and case.domain is None:
+        raise CaseError("domain", f"required when periodic_{axes[0][0]} is true and there is not exactly one tank",
+                        "give domain: [[xmin, zmin], [xmax, zmax]]")
+    for axis, i in axes:
+        lo, hi = case.domain[0][i], case.domain[1][i]
+        cells = (hi - lo) / case.dx
+        if abs(cells - round(cells)) > 1e-6:
+            raise CaseError("domain", f"the {axis}-period {hi - lo:g} m is not a whole number of dx ({case.dx:g})",
+                            f"make the domain's {axis}-extent a multiple of dx")
+        for k, wall in enumerate(case.walls):
+            if isinstance(wall, Tank) and max(abs(wall.box[0][i] - lo), abs(wall.box[1][i] - hi)) > TOL * case.dx:
+                raise CaseError(f"walls[{k}].tank.box", f"its {axis}-extent differs from the periodic domain "
+                                f"[{lo:g}, {hi:g}]", f"make the tank span the domain in {axis}")
+        for k, fluid in enumerate(case.fluid):
+            if fluid.box[0][i] < lo - TOL * case.dx or fluid.box[1][i] > hi + TOL * case.dx:
+                raise CaseError(f"fluid[{k}].box", f"reaches outside the periodic domain [{lo:g}, {hi:g}] in {axis}",
+                                "keep fluid boxes inside the domain")
+
+
+def _check_fluid(case: Case) -> None:
+    """Each fluid box yields lattice points and lies inside some tank's inner box."""
+    for k, fluid in enumerate(case.fluid):
+        (x0, z0), (x1, z1) = fluid.box
+        if min(x1 - x0, z1 - z0) <= (0.5 + TOL) * case.dx:
+            raise CaseError(f"fluid[{k}].box", f"yields no particle at dx {case.dx:g} (narrower than dx/2)",
+                            "make the box at least dx wide and high")
+        if case.tanks and not any(_box_inside(fluid.box, t.box, TOL * case.dx) for t in case.tanks):
+            raise CaseError(f"fluid[{k}].box", "lies outside every tank's inner box",
+                            "move or shrink it inside a tank's box")
+
+
+def _overlap(a: np.ndarray, b: np.ndarray, slack: float) -> bool:
+    """Whether two convex polygons (corners in order) overlap by more than slack (separating axes)."""
+    for poly in (a, b):
+        edges = np.roll(poly, -1, axis=0) - poly
+        for normal in np.column_stack([-edges[:, 1], edges[:, 0]]):
+            normal = normal / np.hypot(*normal)
+            pa, pb = a @ normal, b @ normal
+            if min(pa.max(), pb.max()) - max(pa.min(), pb.min()) <= slack:
+                return False
+    return True
+
+
+def _box_corners(box: Box) -> np.ndarray:
+    (x0, z0), (x1, z1) = box
+    return np.array([[x0, z0], [x1, z0], [x1, z1], [x0, z1]])
+
+
+def _check_bodies_clear_of_walls(case: Case) -> None:
+    """No trimmed body box overlaps a tank's wall layers or a block (touching is fine)."""
+    solids = []
+    for k, wall in enumerate(case.walls):
+        if isinstance(wall, Tank):
+            boxes = wall.wall_boxes(case.dx, case.x_period, case.z_period)
+            solids += [(f"the wall layers of walls[{k}].tank", b) for b in boxes]
+        else:
+            solids.append((f"walls[{k}].block", wall.box))
+    for i, body in enumerate(case.bodies):
+        corners = body.corners()
+        for what, box in solids:
+            if _overlap(corners, _box_corners(box), TOL * case.dx):
+                raise CaseError(f"{body_key(i, body.name)}.box", f"the body (trimmed {body.trim_deg:g} deg) "
+                                f"overlaps {what}", "move or shrink the body, or reduce its trim")
+
+
+def _check_initial(case: Case) -> None:
+    """An initial field sets every fluid velocity: a fluid box velocity would be overwritten."""
+    if case.initial is None:
+        return
+    for k, fluid in enumerate(case.fluid):
+        if fluid.velocity != (0.0, 0.0):
+            raise CaseError(f"fluid[{k}].velocity", f"conflicts with initial.field {case.initial.field!r}, "
+                            "which sets every fluid velocity", "drop the box velocity or the initial field")

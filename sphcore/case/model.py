@@ -1,0 +1,334 @@
+"""The case model: frozen dataclasses for a validated case file (docs/interfaces.md, "sphcore.case").
+
+Defaults live here once: the schema (sphcore.case.schema) states them by reading these classes,
+and model names come from sphcore.registry.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+
+from ..registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, VISCOSITY
+
+Point = tuple[float, float]
+Box = tuple[Point, Point]  # ((xmin, zmin), (xmax, zmax))
+
+FIXED_FRAME = "fixed"
+TOL = 1e-9  # slack for lattice and box comparisons, as a fraction of dx
+
+
+class CaseError(ValueError):
+    """A refused case: str(err) is one line, "<dotted.key>: <reason>; <how to mend>"."""
+
+    def __init__(self, key: str, reason: str, mend: str):
+        self.key = key
+        super().__init__(" ".join(f"{key}: {reason}; {mend}".split()))
+
+
+def body_key(index: int, name=None) -> str:
+    """How errors name a body: by index and, when it has a usable name, by name: bodies[0] (hull)."""
+    return f"bodies[{index}] ({name})" if isinstance(name, str) and name.strip() else f"bodies[{index}]"
+
+
+# ---------------------------------------------------------------- the case model
+
+
+@dataclass(frozen=True)
+class Eos:
+    """Tait EOS (Eq. 14): c0 if given, else c0 = coef_sound * max(sqrt(g H), U_max); a background
+    pressure (0 for free-surface flow) may be added for confined flows (Taylor-Green)."""
+
+    gamma: float = 7.0
+    coef_sound: float | None = 10.0
+    c0: float | None = None
+    background_pressure: float = 0.0
+
+    def __post_init__(self):
+        if self.c0 is not None:
+            object.__setattr__(self, "coef_sound", None)
+
+
+@dataclass(frozen=True)
+class Viscosity:
+    """Viscosity model: laminar_sps (Lo & Shao + Dalrymple & Rogers SPS), laminar, artificial."""
+
+    model: str = VISCOSITY.default
+    nu: float = 1e-6
+    cs: float = 0.12
+    ci: float = 0.0066
+    alpha: float = 0.01
+
+
+@dataclass(frozen=True)
+class DensityFilter:
+    """Density re-initialisation every `every` steps: mls, shepard or none."""
+
+    model: str = DENSITY_FILTER.default
+    every: int = 30
+
+
+@dataclass(frozen=True)
+class DensityDiffusion:
+    """Delta-SPH density diffusion: none, molteni or fourtakas, with coefficient delta."""
+
+    model: str = DENSITY_DIFFUSION.default
+    delta: float = 0.1
+
+
+@dataclass(frozen=True, kw_only=True)
+class TimeControl:
+    """Run length, CFL number, output cadences [s]; dt_fixed replaces the variable dt."""
+
+    end: float
+    cfl: float = 0.2
+    snapshot_every: float
+    probe_every: float
+    dt_fixed: float | None = None
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    """Restart files every so many wall-clock minutes and/or steps (0 = off)."""
+
+    every_minutes: float = 30.0
+    every_steps: int = 0
+
+
+@dataclass(frozen=True)
+class Checks:
+    """Blow-up checks: fluid density within rho0 (1 +- density_band), dt above dt_min_ratio times
+    the first dt, wall time at most max_wall_time_s (0 = no limit)."""
+
+    density_band: float = 0.3
+    dt_min_ratio: float = 1e-3
+    max_wall_time_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class SurfaceWave:
+    """A cosine free surface on a fluid box: z_top + amplitude cos(2 pi x / wavelength + phase)."""
+
+    amplitude: float
+    wavelength: float
+    phase_deg: float = 0.0
+
+    def elevation(self, x):
+        return self.amplitude * np.cos(2.0 * np.pi * np.asarray(x) / self.wavelength
+                                       + np.radians(self.phase_deg))
+
+
+@dataclass(frozen=True)
+class FluidBox:
+    """A box of fluid filled on the dx lattice; its top is the still-water level, optionally
+    displaced by a cosine wave (the fluid then fills up to that surface). Its particles start
+    with `velocity` [m/s]."""
+
+    box: Box
+    wave: SurfaceWave | None = None
+    velocity: Point = (0.0, 0.0)
+
+    def surface(self, x):
+        """The initial free-surface height above each x."""
+        top = np.full(np.shape(x), self.box[1][1], dtype=np.float64)
+        return top if self.wave is None else top + self.wave.elevation(x)
+
+
+@dataclass(frozen=True)
+class Tank:
+    """Fixed walls around an inner (wet) box; `layers` rows of particles lie outside it."""
+
+    box: Box
+    layers: int = 3
+    open_top: bool = True
+
+    def wall_boxes(self, dx: float, x_period: tuple[float, float] | None = None,
+                   z_period: tuple[float, float] | None = None) -> tuple[Box, ...]:
+        """Rectangles holding the wall layers (bottom, sides, top), corners split off.
+
+        A periodic axis (its period given) has no walls normal to it, and the walls along it span
+        exactly the period.
+        """
+        (x0, z0), (x1, z1) = self.box
+        t = self.layers * dx
+        along_x = [x_period] if x_period else [(x0 - t, x0), (x0, x1), (x1, x1 + t)]
+        za, zb = z_period or (z0, z1)
+        bottom = [] if z_period else [((xa, z0 - t), (xb, z0)) for xa, xb in along_x]
+        sides = [] if x_period else [((x0 - t, za), (x0, zb)), ((x1, za), (x1 + t, zb))]
+        top = [] if z_period or self.open_top else [((xa, z1), (xb, z1 + t)) for xa, xb in along_x]
+        return tuple(bottom + sides + top)
+
+
+@dataclass(frozen=True)
+class Block:
+    """A solid block of wall particles filling the box on the dx lattice."""
+
+    box: Box
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Prescribed body motion: velocity [m/s] reached after a smooth start over `ramp` s."""
+
+    velocity: Point = (0.0, 0.0)
+    ramp: float = 0.0
+
+
+@dataclass(frozen=True)
+class Body:
+    """A rigid boundary body: a hollow shell of `layers` inside its outer box, trimmed about pivot.
+
+    The aft end is the x-max face when motion.velocity[0] <= 0, else the x-min face; positive
+    trim_deg raises the bow (the other end). pivot defaults to the aft-bottom corner.
+    """
+
+    name: str
+    box: Box
+    layers: int = 3
+    trim_deg: float = 0.0
+    pivot: Point | None = None
+    motion: Motion = field(default_factory=Motion)
+
+    def __post_init__(self):
+        if self.pivot is None:
+            object.__setattr__(self, "pivot", (self.aft_x, self.box[0][1]))
+
+    @property
+    def travel_sign(self) -> float:
+        """+1 when the body travels in +x, -1 when it travels in -x or rests."""
+        return 1.0 if self.motion.velocity[0] > 0 else -1.0
+
+    @property
+    def aft_x(self) -> float:
+        """x of the aft (transom) face of the untrimmed box."""
+        return self.box[0][0] if self.travel_sign > 0 else self.box[1][0]
+
+    @property
+    def rotation_rad(self) -> float:
+        """Counter-clockwise rotation that gives the bow-up trim (clockwise when towed in -x)."""
+        return self.travel_sign * math.radians(self.trim_deg)
+
+    def corners(self) -> np.ndarray:
+        """The outer box's corners after trim, (4, 2), counter-clockwise from the min corner."""
+        (x0, z0), (x1, z1) = self.box
+        x, z = rotate_about(np.array([x0, x1, x1, x0]), np.array([z0, z0, z1, z1]),
+                            self.pivot, self.rotation_rad)
+        return np.column_stack([x, z])
+
+
+def rotate_about(x, z, pivot: Point, angle_rad: float):
+    """Rotate points (x, z) counter-clockwise by angle_rad about pivot; exact when angle is 0."""
+    x, z = np.asarray(x, dtype=float), np.asarray(z, dtype=float)
+    if angle_rad == 0.0:
+        return x, z
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    rx, rz = x - pivot[0], z - pivot[1]
+    return pivot[0] + c * rx - s * rz, pivot[1] + s * rx + c * rz
+
+
+@dataclass(frozen=True, kw_only=True)
+class SurfaceProbe:
+    """Free-surface gauge: vertical lines at x (relative to frame) scanned from z[0] to z[1]."""
+
+    kind: ClassVar[str] = "surface"
+    name: str
+    frame: str = FIXED_FRAME
+    x: tuple[float, ...]
+    z: Point
+
+
+@dataclass(frozen=True, kw_only=True)
+class PressureProbe:
+    """Pressure sampled at points (relative to frame)."""
+
+    kind: ClassVar[str] = "pressure"
+    name: str
+    frame: str = FIXED_FRAME
+    points: tuple[Point, ...]
+
+
+@dataclass(frozen=True, kw_only=True)
+class ForceProbe:
+    """Force of the fluid on a body [N per m width]."""
+
+    kind: ClassVar[str] = "force"
+    name: str
+    body: str
+
+
+Probe = SurfaceProbe | PressureProbe | ForceProbe
+
+
+@dataclass(frozen=True)
+class InitialField:
+    """A named analytic initial field (sphcore.initial.FIELDS) with its parameters; it sets the
+    velocity and density of every fluid particle at t = 0."""
+
+    field: str
+    params: tuple[tuple[str, float], ...] = ()
+
+    def param(self, name: str) -> float:
+        return dict(self.params)[name]
+
+
+@dataclass(frozen=True, kw_only=True)
+class Case:
+    """A validated case. domain defaults to the single tank's inner box (else None)."""
+
+    name: str
+    dx: float
+    h_over_dx: float = 1.3
+    kernel: str = KERNEL.default
+    gravity: Point = (0.0, -9.81)
+    rho0: float = 1000.0
+    eos: Eos = field(default_factory=Eos)
+    viscosity: Viscosity = field(default_factory=Viscosity)
+    density_filter: DensityFilter = field(default_factory=DensityFilter)
+    density_diffusion: DensityDiffusion = field(default_factory=DensityDiffusion)
+    time: TimeControl
+    fluid: tuple[FluidBox, ...]
+    walls: tuple[Tank | Block, ...] = ()
+    bodies: tuple[Body, ...] = ()
+    probes: tuple[Probe, ...] = ()
+    periodic_x: bool = False
+    periodic_z: bool = False
+    domain: Box | None = None
+    checkpoint: Checkpoint = field(default_factory=Checkpoint)
+    checks: Checks = field(default_factory=Checks)
+    initial: InitialField | None = None
+    source_text: str = ""
+
+    def __post_init__(self):
+        if self.domain is None and len(self.tanks) == 1:
+            object.__setattr__(self, "domain", self.tanks[0].box)
+
+    @property
+    def h(self) -> float:
+        """Smoothing length h = h_over_dx * dx."""
+        return self.h_over_dx * self.dx
+
+    @property
+    def tanks(self) -> tuple[Tank, ...]:
+        """The walls that are tanks."""
+        return tuple(w for w in self.walls if isinstance(w, Tank))
+
+    @property
+    def x_period(self) -> tuple[float, float] | None:
+        """(xmin, xmax) of the domain when x is periodic, else None."""
+        return (self.domain[0][0], self.domain[1][0]) if self.periodic_x else None
+
+    @property
+    def z_period(self) -> tuple[float, float] | None:
+        """(zmin, zmax) of the domain when z is periodic, else None."""
+        return (self.domain[0][1], self.domain[1][1]) if self.periodic_z else None
+
+
+def case_sha256(case: Case) -> str:
+    """Hex sha256 of the case YAML as read."""
+    return hashlib.sha256(case.source_text.encode("utf-8")).hexdigest()
+
+
