@@ -20,7 +20,8 @@ class Particles:
     """Particle arrays in generation order: fluid, then walls, then bodies.
 
     kind: 0 fluid, 1 wall, 2 body; body: index into case.bodies (-1 otherwise);
-    surface_z: a fluid particle's still-water level (the top of its fluid box), NaN otherwise.
+    surface_z: a fluid particle's still-water level (the top of its fluid box), NaN otherwise;
+    fluid_box: index into case.fluid of a fluid particle's box (-1 otherwise).
     """
 
     x: np.ndarray
@@ -28,6 +29,7 @@ class Particles:
     kind: np.ndarray
     body: np.ndarray
     surface_z: np.ndarray
+    fluid_box: np.ndarray
 
 
 def lattice_axis(lo: float, hi: float, dx: float) -> np.ndarray:
@@ -77,7 +79,7 @@ def build_particles(case: Case) -> Particles:
     wx, wz = _wall_points(case)
     bodies = [body_points(body, case.dx) for body in case.bodies]
     bx, bz = _concat([(wx, wz), *bodies])
-    fx, fz, fs = _fluid_points(case, bx, bz)
+    fx, fz, fs, fb = _fluid_points(case, bx, bz)
     n_fluid, n_wall = fx.size, wx.size
     body_index = np.concatenate([np.full(b[0].size, i, dtype=np.int16) for i, b in enumerate(bodies)]
                                 + [np.empty(0, np.int16)])
@@ -87,6 +89,7 @@ def build_particles(case: Case) -> Particles:
         kind=np.repeat(np.array([FLUID, WALL, BODY], dtype=np.int8), [n_fluid, n_wall, body_index.size]),
         body=np.concatenate([np.full(n_fluid + n_wall, -1, dtype=np.int16), body_index]),
         surface_z=np.concatenate([fs, np.full(bx.size, np.nan)]),
+        fluid_box=np.concatenate([fb, np.full(bx.size, -1, dtype=np.int16)]),
     )
 
 
@@ -131,10 +134,11 @@ def _wall_points(case: Case) -> tuple[np.ndarray, np.ndarray]:
 
 def _fluid_points(case: Case, bx: np.ndarray, bz: np.ndarray):
     """Fluid lattice points box by box, without those inside a body, within dx/2 of a boundary
-    particle, or within dx/2 of a fluid point kept from an earlier box; with their surface_z."""
+    particle, or within dx/2 of a fluid point kept from an earlier box; with their surface_z and
+    box index."""
     dx, radius = case.dx, 0.5 * case.dx * (1.0 + TOL)
-    xs, zs, tops = [], [], []
-    for fluid in case.fluid:
+    xs, zs, tops, boxes = [], [], [], []
+    for k, fluid in enumerate(case.fluid):
         (x0, z0), (x1, z1) = fluid.box
         crest = z1 + (abs(fluid.wave.amplitude) if fluid.wave else 0.0)
         x, z = lattice_fill(((x0, z0), (x1, crest)), dx)
@@ -152,11 +156,12 @@ def _fluid_points(case: Case, bx: np.ndarray, bz: np.ndarray):
         xs.append(x)
         zs.append(z)
         tops.append(fluid.surface(x))
+        boxes.append(np.full(x.size, k, dtype=np.int16))
     x, z, top = np.concatenate(xs), np.concatenate(zs), np.concatenate(tops)
     if x.size == 0:
         raise CaseError("fluid", "no fluid particle remains once those inside bodies and at walls are removed",
                         "enlarge the fluid boxes or move the bodies")
-    return x, z, top
+    return x, z, top, np.concatenate(boxes)
 
 
 def _in_box(x: np.ndarray, z: np.ndarray, box: Box, margin: float):

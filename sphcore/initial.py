@@ -58,7 +58,7 @@ FIELDS = {f.name: f for f in (
 )}
 
 
-def evaluate(name: str, params: dict, x, z, rho0: float, b: float, gamma: float):
-    """(u, w, rho) of the field `name` at the points (x, z)."""
-    return FIELDS[name].function(np.asarray(x, dtype=float), np.asarray(z, dtype=float),
-                                 rho0, b, gamma, **params)
+def evaluate(field, x, z, rho0: float, b: float, gamma: float):
+    """(u, w, rho) at the points (x, z) of a case's initial field (sphcore.case.InitialField)."""
+    return FIELDS[field.field].function(np.asarray(x, dtype=float), np.asarray(z, dtype=float),
+                                        rho0, b, gamma, **dict(field.params))

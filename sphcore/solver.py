@@ -3,7 +3,8 @@
 Initial state: fluid density in hydrostatic equilibrium below its box's still-water level,
 rho = rho0 [1 + rho0 g (z_s - z) / B]^(1/gamma); a boundary particle within 2h of fluid takes the
 hydrostatic density of the nearest fluid particle's column at its own depth, one further away
-rho0 (so dry walls do not push). Mass m = rho0 dx^2 for every particle.
+rho0 (so dry walls do not push). Mass m = rho0 dx^2 for every particle. Fluid starts at rest, or
+with its box's `velocity`, or with the case's `initial` field (sphcore.initial: velocity and density).
 """
 
 import math
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from . import initial
 from . import state as S
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds
@@ -148,6 +150,13 @@ class Simulation:
         depth = np.where(fluid, particles.surface_z - particles.z, 0.0)
         F[S.RHO] = hydrostatic_density(np.maximum(depth, 0.0), case.rho0, prm[S.P_B],
                                        case.eos.gamma, abs(case.gravity[1]))
+        # at t = 0 fluid moves with its box's `velocity`, or the `initial` field's (which sets rho too)
+        box_velocity = np.array([f.velocity for f in case.fluid], dtype=np.float64).reshape(-1, 2)
+        if np.any(box_velocity != 0.0):
+            F[S.U, fluid], F[S.W, fluid] = box_velocity[particles.fluid_box[fluid]].T
+        if case.initial is not None:
+            F[S.U, fluid], F[S.W, fluid], F[S.RHO, fluid] = initial.evaluate(
+                case.initial, F[S.X, fluid], F[S.Z, fluid], case.rho0, prm[S.P_B], case.eos.gamma)
         ncell = int(gi[0] * gi[1])
         sim = cls(case=case, F=F, I=I, clock=np.zeros(S.N_CLOCK), prm=prm, iprm=iprm, g=g, gi=gi,
                   bodies=bodies, body_ref=body_reference(particles), aft_points=np.array([body_aft_point(b) for b in case.bodies]

@@ -1,4 +1,5 @@
-"""Initial conditions beyond boxes: a cosine free surface and a background pressure."""
+"""Initial conditions beyond boxes at rest: a cosine free surface, a background pressure, a fluid
+box velocity and a named initial field (Taylor-Green)."""
 
 import numpy as np
 
@@ -43,3 +44,78 @@ def test_background_pressure_enters_the_eos():
     b = 20.0 ** 2 * 1000.0 / 7.0
     expected = (b * ((rho / 1000.0) ** 7 - 1.0) + 5000.0) / rho ** 2
     assert np.allclose(sim.F[S.PRHO2], expected, rtol=1e-12)
+
+
+TWO_BOXES = """
+name: moving
+dx: 0.05
+time: {end: 0.1, snapshot_every: 0.1, probe_every: 0.1}
+fluid:
+  - box: [[0.0, 0.0], [0.5, 0.5]]
+    velocity: [0.3, -0.1]
+  - box: [[0.5, 0.0], [1.0, 0.5]]
+walls:
+  - tank: {box: [[0.0, 0.0], [1.0, 1.0]]}
+"""
+
+TAYLOR_GREEN = """
+name: tg
+dx: 0.05
+gravity: [0.0, 0.0]
+eos: {gamma: 7, c0: 10.0, background_pressure: 14285.714285714286}
+viscosity: {model: laminar, nu: 0.01}
+density_filter: {model: none}
+time: {end: 0.05, cfl: 0.2, snapshot_every: 0.05, probe_every: 0.01}
+periodic_x: true
+periodic_z: true
+domain: [[0.0, 0.0], [1.0, 1.0]]
+fluid:
+  - box: [[0.0, 0.0], [1.0, 1.0]]
+initial: {field: taylor_green, speed: 1.0, length: 1.0}
+"""
+
+
+def test_fluid_box_velocity_sets_its_particles_only():
+    sim = Simulation.from_case(parse_case(TWO_BOXES))
+    fl = sim.I[S.KIND] == S.FLUID
+    left, right = fl & (sim.F[S.X] < 0.5), fl & (sim.F[S.X] > 0.5)
+    assert left.sum() == right.sum() == 100
+    assert np.all(sim.F[S.U][left] == 0.3) and np.all(sim.F[S.W][left] == -0.1)
+    assert np.all(sim.F[S.U][right] == 0.0) and np.all(sim.F[S.W][right] == 0.0)
+    assert np.all(sim.F[S.U][~fl] == 0.0) and np.all(sim.F[S.W][~fl] == 0.0)
+
+
+def test_velocity_at_rest_is_bitwise_the_default():
+    rest = TWO_BOXES.replace("velocity: [0.3, -0.1]", "velocity: [0.0, 0.0]")
+    a = Simulation.from_case(parse_case(rest))
+    b = Simulation.from_case(parse_case(TWO_BOXES.replace("    velocity: [0.3, -0.1]\n", "")))
+    assert np.array_equal(a.F, b.F) and np.array_equal(a.I, b.I) and np.array_equal(a.prm, b.prm)
+
+
+def test_taylor_green_field_at_t0():
+    sim = Simulation.from_case(parse_case(TAYLOR_GREEN))
+    assert sim.counts["fluid"] == 400 and sim.n == 400
+    x, z = sim.F[S.X], sim.F[S.Z]
+    k = 2 * np.pi
+    u = -np.cos(k * x) * np.sin(k * z)
+    w = np.sin(k * x) * np.cos(k * z)
+    p = -0.25 * 1000.0 * (np.cos(2 * k * x) + np.cos(2 * k * z))
+    b = 1000.0 * 10.0 ** 2 / 7.0
+    assert np.allclose(sim.F[S.U], u, rtol=0, atol=1e-14)
+    assert np.allclose(sim.F[S.W], w, rtol=0, atol=1e-14)
+    assert np.allclose(sim.F[S.RHO], 1000.0 * (1.0 + p / b) ** (1.0 / 7.0), rtol=1e-14)
+    assert sim.F[S.RHO].min() < 1000.0 < sim.F[S.RHO].max()
+
+
+def test_taylor_green_run_decays(tmp_path):
+    import h5py
+
+    from sphcore.run import run_case
+    out = tmp_path / "tg.h5"
+    run_case(parse_case(TAYLOR_GREEN), out, threads=1, progress=False)
+    with h5py.File(out) as f:
+        t, ke = f["diagnostics/t"][:], f["diagnostics/kinetic_energy"][:]
+    assert t[0] == 0.0 and t[-1] >= 0.05 - 1e-9 and len(t) >= 5
+    m = 1000.0 * 0.05 ** 2
+    assert ke[0] > 0.99 * 0.25 * m * 400   # <u^2 + w^2> = U^2 / 2 on the lattice
+    assert np.all(np.diff(ke) < 0) and ke[-1] < ke[0]
