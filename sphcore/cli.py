@@ -1,4 +1,4 @@
-"""Command line: `sphcore run | check | info | bench`.
+"""Command line: `sphcore run | check | info | schema | bench`.
 
 Bad input (a case, a result file, a flag, a foreign checkpoint) gives one line on stderr and exit
 code 2, before any computation; a failed run gives its one-line diagnosis and exit code 1; a run
@@ -64,6 +64,7 @@ def build_parser():
     c.add_argument("case")
     i = sub.add_parser("info", help="summarise a result file")
     i.add_argument("result")
+    sub.add_parser("schema", help="print the JSON Schema of case files (as docs/case.schema.json)")
     b = sub.add_parser("bench", help="dam-break benchmark at about 25k, 100k and 400k particles")
     b.add_argument("--json", action="store_true", help="one JSON object per line")
     b.add_argument("--sizes", type=lambda s: [int(v) for v in s.split(",")], default=None,
@@ -116,6 +117,11 @@ def cmd_info(args):
                           for k in f["probes"]))
 
 
+def cmd_schema(args):
+    from .case import schema_json
+    sys.stdout.write(schema_json())
+
+
 def cmd_bench(args):
     from .bench import run_bench
     for row in run_bench(sizes=args.sizes, steps=args.steps, threads=args.threads):
@@ -128,7 +134,7 @@ def cmd_bench(args):
                   f"{row['bytes_per_particle']:.0f} B/particle", flush=True)
 
 
-COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "bench": cmd_bench}
+COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "schema": cmd_schema, "bench": cmd_bench}
 
 
 def main(argv=None):

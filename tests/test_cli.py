@@ -1,5 +1,6 @@
 """The command line refuses bad input with one line on stderr, exit 2, and no output file."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -90,3 +91,21 @@ def test_run_check_info_end_to_end(tmp_path):
         assert len(f["snapshots"]) == 3
         assert f["probes/gauge/z_surface"].shape == (5, 1)
         assert set(f["snapshots/00000"]) == {"x", "z", "u", "w", "rho", "p", "kind"}
+
+
+@pytest.mark.parametrize("data", [b"\x00\xff\xfe\x00binary", b"name: caf\xe9\n", b"\x00\x01\x02\x03"])
+def test_run_refuses_binary_or_non_utf8_case(tmp_path, capsys, data):
+    case = tmp_path / "case.yaml"
+    case.write_bytes(data)
+    out = tmp_path / "out.h5"
+    err = one_error_line(capsys, ["run", str(case), "-o", str(out)])
+    assert err.startswith(f"sphcore: error: {case}: ") and ("UTF-8" in err or "YAML" in err), err
+    assert not out.exists()
+
+
+def test_schema_command_prints_the_published_schema(capsys):
+    assert main(["schema"]) == 0
+    printed = capsys.readouterr().out
+    assert json.loads(printed)["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+    assert printed == (ROOT / "docs" / "case.schema.json").read_text(), \
+        "docs/case.schema.json is stale: run `sphcore schema > docs/case.schema.json`"
