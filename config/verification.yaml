@@ -52,10 +52,9 @@ couette:                       # config/verification/couette.yaml; Morris et al.
     l2_over_uref: 0.03         # as Poiseuille (same operator and resolution), u_ref = V0
     mid_over_uref: 0.02
 
-taylor_green:                  # config/verification/taylor_green.yaml (Python driver: initial velocity)
-  length_m: 1.0
+taylor_green:                  # config/verification/taylor_green.yaml (initial: taylor_green, U = 1 m/s)
+  length_m: 1.0                # as the case's initial.length and viscosity.nu (tests/test_initial_conditions.py)
   nu: 0.01
-  speed_m_per_s: 1.0
   fit_window_s: [0.1, 1.5]     # after the first acoustic transient (L / c0 = 0.1 s)
   tolerances:
     rate_rel: 0.05             # O(h^2) error of the SPH viscous operator at (k h)^2 = (2 pi 0.026)^2 = 2.7 %,

@@ -1,10 +1,12 @@
 """Initial conditions beyond boxes at rest: a cosine free surface, a background pressure, a fluid
 box velocity and a named initial field (Taylor-Green)."""
 
+from pathlib import Path
+
 import numpy as np
 
 from sphcore import state as S
-from sphcore.case import parse_case
+from sphcore.case import load_case, parse_case
 from sphcore.solver import Simulation
 
 WAVE = """
@@ -108,14 +110,26 @@ def test_taylor_green_field_at_t0():
 
 
 def test_taylor_green_run_decays(tmp_path):
-    import h5py
-
     from sphcore.run import run_case
+    from sphcore.study.verification import taylor_green_series
     out = tmp_path / "tg.h5"
     run_case(parse_case(TAYLOR_GREEN), out, threads=1, progress=False)
-    with h5py.File(out) as f:
-        t, ke = f["diagnostics/t"][:], f["diagnostics/kinetic_energy"][:]
+    series = taylor_green_series(out)   # the verification step's CSV columns
+    assert list(series.columns) == ["t_s", "kinetic_energy_J_per_m", "max_speed_m_per_s"]
+    t, ke = series["t_s"].to_numpy(), series["kinetic_energy_J_per_m"].to_numpy()
     assert t[0] == 0.0 and t[-1] >= 0.05 - 1e-9 and len(t) >= 5
     m = 1000.0 * 0.05 ** 2
     assert ke[0] > 0.99 * 0.25 * m * 400   # <u^2 + w^2> = U^2 / 2 on the lattice
     assert np.all(np.diff(ke) < 0) and ke[-1] < ke[0]
+    assert 0.95 < series["max_speed_m_per_s"].iloc[0] <= 1.0   # U, sampled on the lattice
+
+
+def test_verification_taylor_green_case_matches_its_spec():
+    import yaml
+
+    root = Path(__file__).resolve().parents[1]
+    case = load_case(root / "config/verification/taylor_green.yaml")
+    spec = yaml.safe_load((root / "config/verification.yaml").read_text())["taylor_green"]
+    assert case.initial.field == "taylor_green"
+    assert case.initial.param("length") == spec["length_m"] and case.viscosity.nu == spec["nu"]
+    assert case.domain == ((0.0, 0.0), (spec["length_m"], spec["length_m"]))

@@ -280,40 +280,14 @@ def taylor_green_ke_rate(nu, L):
     return 16.0 * math.pi ** 2 * nu / L ** 2
 
 
-def run_taylor_green(case_path, out_csv, U=1.0, sample_every=0.01, threads=None):
-    """Run the Taylor-Green case with its initial velocity and pressure set on the Simulation
-    (the case contract has no initial velocity); write t, kinetic energy, max speed (CSV)."""
-    from sphcore import state as S
-    from sphcore.case import load_case
-    from sphcore.run import set_threads
-    from sphcore.solver import Simulation
+def taylor_green_series(result_h5_path) -> pd.DataFrame:
+    """t, kinetic energy and max speed of a Taylor-Green run (its /diagnostics), as taylor_green_rows reads."""
+    from sphcore.io import open_result
 
-    set_threads(threads)
-    case = load_case(case_path)
-    L = case.domain[1][0] - case.domain[0][0]
-    sim = Simulation.from_case(case)
-    x, z = sim.F[S.X], sim.F[S.Z]
-    u, w, p = taylor_green_fields(x, z, L, U, case.rho0)
-    sim.F[S.U], sim.F[S.W] = u, w
-    b, gamma = sim.prm[S.P_B], sim.prm[S.P_GAMMA]
-    sim.F[S.RHO] = case.rho0 * (1.0 + p / b) ** (1.0 / gamma)  # Tait inverted: p excludes p_b
-    m = sim.prm[S.P_M]
-    rows = []
-    k, t_end = 0, case.time.end
-    while True:
-        fl = sim.I[S.KIND] == S.FLUID
-        uu, ww = sim.F[S.U][fl], sim.F[S.W][fl]
-        speed2 = uu * uu + ww * ww
-        if not np.all(np.isfinite(speed2)):  # blown up: keep the series so far (the rows FAIL)
-            break
-        rows.append({"t_s": sim.t, "kinetic_energy_J_per_m": 0.5 * m * speed2.sum(),
-                     "max_speed_m_per_s": float(np.sqrt(speed2.max()))})
-        if sim.t >= t_end - 1e-12:
-            break
-        k += 1
-        sim.advance(min(k * sample_every, t_end) - 1e-12)
-    pd.DataFrame(rows).to_csv(out_csv, index=False)
-    return rows
+    with open_result(result_h5_path) as f:
+        d = f["diagnostics"]
+        return pd.DataFrame({"t_s": d["t"][:], "kinetic_energy_J_per_m": d["kinetic_energy"][:],
+                             "max_speed_m_per_s": d["max_speed"][:]})
 
 
 def decay_rate(t, y, t0, t1):

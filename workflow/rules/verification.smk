@@ -89,14 +89,27 @@ rule verify_taylor_green_run:
     input:
         case="config/verification/taylor_green.yaml",
     output:
-        series=f"{VR}/series/taylor_green.csv",
+        run=f"{VR}/runs/taylor_green.h5",
     log:
         f"{VR}/logs/taylor_green.log",
     benchmark:
         f"{VR}/benchmarks/taylor_green.tsv"
     threads: VCONFIG["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
     params:
-        speed=VCONFIG["taylor_green"]["speed_m_per_s"],
+        solver=SOLVER,
+    shell:
+        "{params.solver} run {input.case} -o {output.run} --threads {threads} --progress log"
+        " > {log} 2>&1"
+
+
+rule verify_taylor_green_series:
+    input:
+        run=f"{VR}/runs/taylor_green.h5",
+    output:
+        series=f"{VR}/series/taylor_green.csv",
     script:
         "../scripts/verify_taylor_green.py"
 

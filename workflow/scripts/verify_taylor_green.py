@@ -1,5 +1,4 @@
-"""Taylor-Green vortex: the Python driver sets the initial velocity (sphcore.study.verification)."""
+"""Taylor-Green vortex: the run's /diagnostics as the decay series (t, kinetic energy, max speed)."""
 from sphcore.study import verification
 
-verification.run_taylor_green(snakemake.input.case, snakemake.output.series,
-                              U=snakemake.params.speed, threads=snakemake.threads)
+verification.taylor_green_series(snakemake.input.run).to_csv(snakemake.output.series, index=False)
