@@ -100,3 +100,13 @@ def test_config_override_adds_one_case(workflow_copy):
                     "--config", "fr_t={froude: [1.0, 2.0, 2.75]}")
     assert res.returncode == 0, res.stderr[-2000:]
     assert "FrT2.75" in res.stdout and any(l.split()[:2] == ["simulate", "4"] for l in res.stdout.splitlines())
+
+
+def test_physics_enums_are_the_registry_options():
+    # snakemake validates with the YAML file, so its option lists are written out: they must agree
+    from sphcore import registry
+    physics = SCHEMA["properties"]["physics"]["properties"]
+    assert physics["kernel"]["enum"] == list(registry.KERNEL.names)
+    for key, choice in (("viscosity", registry.VISCOSITY), ("density_filter", registry.DENSITY_FILTER),
+                        ("density_diffusion", registry.DENSITY_DIFFUSION)):
+        assert physics[key]["properties"]["model"]["enum"] == list(choice.names), key

@@ -47,7 +47,7 @@ properties:
     required: [kernel, h_over_dx, rho0, gamma, coef_sound, cfl, viscosity, density_filter,
                density_diffusion, boundary_layers]
     properties:
-      kernel: {enum: [cubic_spline, wendland_c2]}
+      kernel: {enum: [cubic_spline, wendland_c2]}   # option lists = sphcore/registry.py (tests/workflow/test_config.py)
       h_over_dx: {type: number, minimum: 1.0, maximum: 2.0}
       rho0: {$ref: "#/$defs/positive"}
       gamma: {type: number, minimum: 1}
