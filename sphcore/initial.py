@@ -51,7 +51,7 @@ def taylor_green(x, z, rho0, b, gamma, *, speed, length):
 
 FIELDS = {f.name: f for f in (
     Field("taylor_green", "2D Taylor-Green vortex (Taylor & Green 1937); docs/verification.md, "
-          "\"Taylor-Green vortex\"",
+          "\"Taylor-Green\"",
           (Param("speed", "m/s", "velocity amplitude U", positive=False),
            Param("length", "m", "period L of the vortex array (k = 2 pi / L)")),
           taylor_green),
@@ -62,3 +62,11 @@ def evaluate(field, x, z, rho0: float, b: float, gamma: float):
     """(u, w, rho) at the points (x, z) of a case's initial field (sphcore.case.InitialField)."""
     return FIELDS[field.field].function(np.asarray(x, dtype=float), np.asarray(z, dtype=float),
                                         rho0, b, gamma, **dict(field.params))
+
+
+def markdown_table() -> str:
+    """The fields as a Markdown table (for docs/interfaces.md)."""
+    rows = [f"| `{f.name}` | " + ", ".join(f"`{p.name}` [{p.unit}]" for p in f.params) + f" | {f.summary} |"
+            for f in FIELDS.values()]
+    return "\n".join(["`initial.field` (sphcore/initial.py)", "", "| field | parameters | what |",
+                      "|---|---|---|", *rows])

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from sphcore.case import (Block, Body, CaseError, Eos, ForceProbe, Motion, PressureProbe, SurfaceProbe, Tank,
+from sphcore.case import (Block, Body, Case, CaseError, Eos, ForceProbe, Motion, PressureProbe, SurfaceProbe, Tank,
                           case_sha256, load_case, parse_case)
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -310,3 +310,95 @@ def test_body_touching_wall_face_is_accepted():
 def test_rotated_body_clear_of_walls_is_accepted():
     case = parse_case(case_text(bodies__0__box=[[1.0, 0.1], [2.0, 0.5]], bodies__0__trim_deg=5.0))
     assert case.bodies[0].trim_deg == 5.0
+
+
+# ---------------------------------------------------------------- new keys: velocity, initial
+
+NEW_KEY_REFUSALS = {
+    "velocity one value": (dict(fluid__0__velocity=[1.0]), "fluid[0].velocity", "[x, z]"),
+    "velocity text": (dict(fluid__0__velocity=[1.0, "fast"]), "fluid[0].velocity[1]", "expected a number"),
+    "wave too high": (dict(fluid__0__wave={"amplitude": 0.6, "wavelength": 2.0}), "fluid[0].wave.amplitude",
+                      "below the box height"),
+    "wave no wavelength": (dict(fluid__0__wave={"amplitude": 0.1}), "fluid[0].wave.wavelength", "required"),
+    "initial unknown field": (dict(initial={"field": "vortex"}), "initial.field", "use one of taylor_green"),
+    "initial no field": (dict(initial={"speed": 1.0}), "initial.field", "required"),
+    "initial missing parameter": (dict(initial={"field": "taylor_green", "speed": 1.0}), "initial.length", "add length"),
+    "initial unknown parameter": (dict(initial={"field": "taylor_green", "speed": 1.0, "length": 1.0, "nu": 1}),
+                                  "initial.nu", "speed, length"),
+    "initial length zero": (dict(initial={"field": "taylor_green", "speed": 1.0, "length": 0}), "initial.length",
+                            "> 0"),
+    "initial and box velocity": (dict(fluid__0__velocity=[1.0, 0.0],
+                                      initial={"field": "taylor_green", "speed": 1.0, "length": 1.0}),
+                                 "fluid[0].velocity", "conflicts with initial.field"),
+    "two errors, the shallower wins": (dict(colour="red", dx=-1.0), "colour", "unknown key"),
+}
+
+
+@pytest.mark.parametrize("changes, key, reason", NEW_KEY_REFUSALS.values(), ids=NEW_KEY_REFUSALS.keys())
+def test_new_key_refusal_names_the_key(changes, key, reason):
+    err = refused(case_text(**changes))
+    assert err.key == key
+    assert reason in str(err)
+
+
+def test_velocity_and_initial_are_read():
+    case = parse_case(case_text(fluid__0__velocity=[1, -0.5]))
+    assert case.fluid[0].velocity == (1.0, -0.5) and case.initial is None
+    assert parse_case(case_text()).fluid[0].velocity == (0.0, 0.0)
+    case = parse_case(case_text(initial={"field": "taylor_green", "speed": 2, "length": 1.0}))
+    assert case.initial.field == "taylor_green"
+    assert (case.initial.param("speed"), case.initial.param("length")) == (2.0, 1.0)
+
+
+# ---------------------------------------------------------------- the schema
+
+
+ROOT = Path(__file__).resolve().parents[1]
+CASE_FILES = sorted([*EXAMPLES.glob("*.yaml"), *(ROOT / "config/verification").glob("*.yaml")])
+
+
+def test_schema_options_come_from_the_registries():
+    from sphcore import initial, registry
+    from sphcore.case import case_schema
+    props = case_schema()["properties"]
+    assert props["kernel"]["enum"] == list(registry.KERNEL.names)
+    assert props["kernel"]["default"] == registry.KERNEL.default == Case.__dataclass_fields__["kernel"].default
+    for key, choice in (("viscosity", registry.VISCOSITY), ("density_filter", registry.DENSITY_FILTER),
+                        ("density_diffusion", registry.DENSITY_DIFFUSION)):
+        assert props[key]["properties"]["model"]["enum"] == list(choice.names)
+        assert props[key]["properties"]["model"]["default"] == choice.default
+    assert props["probes"]["items"]["properties"]["kind"]["enum"] == list(registry.PROBE_KIND.names)
+    assert props["initial"]["properties"]["field"]["enum"] == list(initial.FIELDS)
+    assert props["h_over_dx"]["default"] == 1.3 and props["gravity"]["default"] == [0.0, -9.81]
+    assert props["time"]["properties"]["cfl"]["default"] == 0.2
+
+
+@pytest.mark.parametrize("path", CASE_FILES, ids=[p.name for p in CASE_FILES])
+def test_shipped_cases_pass_the_published_schema(path):
+    # what an editor does with docs/case.schema.json (plain draft 2020-12), and what sphcore does
+    import json
+
+    import jsonschema
+    schema = json.loads((ROOT / "docs/case.schema.json").read_text())
+    jsonschema.Draft202012Validator(schema).validate(yaml.safe_load(path.read_text()))
+    load_case(path)
+
+
+def test_every_error_is_one_line_for_random_junk():
+    # values of the wrong kind everywhere: always a CaseError, never another exception
+    junk = [None, "x", 3, -1.5, True, [], {}, [1, 2, 3], {"a": 1}, float("inf")]
+    for key in ["dx", "time", "fluid", "walls", "bodies", "probes", "eos", "viscosity", "initial", "domain"]:
+        for value in junk:
+            try:
+                parse_case(case_text(**{key: value}))
+            except CaseError as err:
+                assert "\n" not in str(err) and str(err).startswith(err.key + ": ")
+
+
+def test_interfaces_doc_has_the_generated_option_tables():
+    from sphcore import initial, registry
+    doc = (ROOT / "docs/interfaces.md").read_text()
+    for choice in registry.CHOICES:
+        if choice is not registry.PARTICLE_KIND:
+            assert registry.markdown_table(choice) in doc, f"docs/interfaces.md: regenerate the {choice.key} table"
+    assert initial.markdown_table() in doc
