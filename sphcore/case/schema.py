@@ -59,7 +59,7 @@ def non_negative(description: str = "") -> dict:
 
 
 def integer_at_least(minimum: int, description: str = "") -> dict:
-    return {"type": "integer", "minimum": minimum, "description": description,
+    return {"type": "integer", "minimum": minimum, **({"description": description} if description else {}),
             "x-mend": f"write a whole number >= {minimum}"}
 
 
