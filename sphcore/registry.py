@@ -94,6 +94,23 @@ SHIFTING = Choice(
                          "component removed at the free surface"),
 )
 
+SCHEME = Choice(
+    "scheme",
+    Option("paper", 0, "the paper's model: DBC walls, MLS filter every 30 steps, no density "
+                       "diffusion, no shifting"),
+    Option("modern", 1, "mDBC walls, delta-SPH (Fourtakas, delta 0.1) in place of the MLS filter, "
+                        "Fickian shifting (A = 2)"),
+)
+
+# the case sections each scheme presets; keys a case gives explicitly override them
+SCHEME_PRESETS = {
+    "paper": {},
+    "modern": {"boundary": {"model": "mdbc"},
+               "density_filter": {"model": "none"},
+               "density_diffusion": {"model": "fourtakas", "delta": 0.1},
+               "shifting": {"model": "fickian", "coefficient": 2.0}},
+}
+
 PARTICLE_KIND = Choice(
     "kind",
     Option("fluid", 0, "fluid particle: continuity, momentum, EOS"),
@@ -108,8 +125,8 @@ PROBE_KIND = Choice(
     Option("force", 2, "force of the fluid on a body, N per m of span"),
 )
 
-CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, BOUNDARY, SHIFTING, PARTICLE_KIND,
-           PROBE_KIND)
+CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, BOUNDARY, SHIFTING, SCHEME,
+           PARTICLE_KIND, PROBE_KIND)
 
 
 def markdown_table(choice: Choice) -> str:

@@ -65,15 +65,15 @@ def parameters(case, c0):
     prm[S.P_MARGIN] = CELL_MARGIN_OVER_H * h
     prm[S.P_KALPHA] = kernel_alpha(kernel, h)
     prm[S.P_PB] = case.eos.background_pressure
-    prm[S.P_SHIFT_A] = 2.0
+    prm[S.P_SHIFT_A] = case.shifting.coefficient
     iprm = np.zeros(S.N_IPRM, dtype=np.int64)
     iprm[S.Q_KERNEL] = kernel
     iprm[S.Q_VISC] = VISCOSITY.code(case.viscosity.model)
     iprm[S.Q_FILTER] = DENSITY_FILTER.code(case.density_filter.model)
     iprm[S.Q_FILTER_EVERY] = case.density_filter.every
     iprm[S.Q_DIFFUSION] = DENSITY_DIFFUSION.code(case.density_diffusion.model)
-    iprm[S.Q_BOUNDARY] = BOUNDARY.code("dbc")
-    iprm[S.Q_SHIFTING] = SHIFTING.code("none")
+    iprm[S.Q_BOUNDARY] = BOUNDARY.code(case.boundary.model)
+    iprm[S.Q_SHIFTING] = SHIFTING.code(case.shifting.model)
     return prm, iprm
 
 

@@ -13,7 +13,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, VISCOSITY
+from ..registry import BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, SCHEME, SHIFTING, VISCOSITY
 
 Point = tuple[float, float]
 Box = tuple[Point, Point]  # ((xmin, zmin), (xmax, zmax))
@@ -78,6 +78,21 @@ class DensityDiffusion:
 
     model: str = DENSITY_DIFFUSION.default
     delta: float = 0.1
+
+
+@dataclass(frozen=True)
+class Boundary:
+    """Boundary model of walls and bodies: dbc (the paper's) or mdbc."""
+
+    model: str = BOUNDARY.default
+
+
+@dataclass(frozen=True)
+class Shifting:
+    """Particle shifting: none or fickian, with D = coefficient h |u| dt."""
+
+    model: str = SHIFTING.default
+    coefficient: float = 2.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -289,6 +304,9 @@ class Case:
     viscosity: Viscosity = field(default_factory=Viscosity)
     density_filter: DensityFilter = field(default_factory=DensityFilter)
     density_diffusion: DensityDiffusion = field(default_factory=DensityDiffusion)
+    boundary: Boundary = field(default_factory=Boundary)
+    shifting: Shifting = field(default_factory=Shifting)
+    scheme: str = SCHEME.default
     time: TimeControl
     fluid: tuple[FluidBox, ...]
     walls: tuple[Tank | Block, ...] = ()

@@ -16,6 +16,7 @@ from jsonschema import Draft202012Validator, validators
 
 from . import checks
 from . import model as M
+from ..registry import SCHEME, SCHEME_PRESETS
 from .schema import case_schema
 
 
@@ -260,15 +261,22 @@ def _probe(d: dict) -> M.Probe:
 
 
 _SECTIONS = {"eos": M.Eos, "viscosity": M.Viscosity, "density_filter": M.DensityFilter,
-             "density_diffusion": M.DensityDiffusion, "time": M.TimeControl, "checkpoint": M.Checkpoint,
-             "checks": M.Checks}
+             "density_diffusion": M.DensityDiffusion, "boundary": M.Boundary, "shifting": M.Shifting,
+             "time": M.TimeControl, "checkpoint": M.Checkpoint, "checks": M.Checks}
+
+
+def with_scheme(raw: dict) -> dict:
+    """raw with its scheme's preset sections filled in under the keys the case gives."""
+    preset = SCHEME_PRESETS[raw.get("scheme", SCHEME.default)]
+    return {**raw, **{section: {**values, **raw.get(section, {})} for section, values in preset.items()}}
 _INTEGERS = ("every", "every_steps")
 
 
 def build_case(raw: dict, text: str) -> M.Case:
     """The Case of a schema-valid mapping (numbers as float, pairs as tuples)."""
+    raw = with_scheme(raw)
     out = _floats({k: v for k, v in raw.items() if k in ("name", "dx", "h_over_dx", "kernel", "rho0",
-                                                           "periodic_x", "periodic_z")})
+                                                           "periodic_x", "periodic_z", "scheme")})
     for key, cls in _SECTIONS.items():
         if key in raw:
             out[key] = cls(**_floats(raw[key], *_INTEGERS))

@@ -20,7 +20,8 @@ import dataclasses
 import json
 
 from .. import initial
-from ..registry import DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, PROBE_KIND, VISCOSITY
+from ..registry import (BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, KERNEL, PROBE_KIND, SCHEME, SHIFTING,
+                        VISCOSITY)
 from . import model as M
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
@@ -201,6 +202,11 @@ def case_schema() -> dict:
         "density_diffusion": mapping({"model": choice(DENSITY_DIFFUSION, "density diffusion model",
                                                       DENSITY_DIFFUSION.default),
                                       "delta": non_negative()}, cls=M.DensityDiffusion),
+        "boundary": mapping({"model": choice(BOUNDARY, "boundary model", BOUNDARY.default)},
+                            cls=M.Boundary),
+        "shifting": mapping({"model": choice(SHIFTING, "shifting model", SHIFTING.default),
+                             "coefficient": positive("A of D = A h |u| dt")}, cls=M.Shifting),
+        "scheme": choice(SCHEME, "scheme", SCHEME.default),
         "time": time,
         "fluid": {"type": "array", "items": fluid_box, "minItems": 1, "x-mend": "give at least one fluid box"},
         "walls": {"type": "array", "items": wall},

@@ -1,0 +1,34 @@
+"""The named schemes: `scheme: modern` presets mDBC, delta-SPH and shifting; explicit keys win."""
+
+from sphcore.registry import SCHEME_PRESETS
+
+BASE = {"name": "s", "dx": 0.05, "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+        "fluid": [{"box": [[0.0, 0.0], [1.0, 0.5]]}],
+        "walls": [{"tank": {"box": [[0.0, 0.0], [1.0, 1.0]]}}]}
+
+
+def test_paper_scheme_is_the_default(make_case):
+    case = make_case(BASE)
+    assert case.scheme == "paper" and SCHEME_PRESETS["paper"] == {}
+    assert (case.boundary.model, case.shifting.model, case.density_filter.model,
+            case.density_diffusion.model) == ("dbc", "none", "mls", "none")
+
+
+def test_modern_scheme_presets_and_explicit_keys_override(make_case):
+    case = make_case({**BASE, "scheme": "modern"})
+    assert (case.boundary.model, case.shifting.model, case.shifting.coefficient,
+            case.density_filter.model, case.density_diffusion.model, case.density_diffusion.delta) \
+        == ("mdbc", "fickian", 2.0, "none", "fourtakas", 0.1)
+    assert case.viscosity.model == "laminar_sps"           # the paper's viscosity stays
+    tuned = make_case({**BASE, "scheme": "modern", "shifting": {"coefficient": 1.0},
+                       "boundary": {"model": "dbc"}})
+    assert (tuned.shifting.model, tuned.shifting.coefficient, tuned.boundary.model) == \
+        ("fickian", 1.0, "dbc")
+
+
+def test_unknown_scheme_is_one_line(make_case):
+    import pytest
+    from sphcore.case import CaseError
+    with pytest.raises(CaseError) as err:
+        make_case({**BASE, "scheme": "fancy"})
+    assert str(err.value).startswith("scheme: unknown scheme 'fancy'; use one of paper, modern")
