@@ -1,6 +1,6 @@
 """`sphcore bench`: the 2D dam break of the DualSPHysics example geometry (a 1 m x 2 m water
-column in a 4 m x 3 m tank; laminar + SPS, MLS every 30 steps, symplectic) at about 25k, 100k and
-400k particles. Each size runs in a fresh subprocess: after a warm-up (compile excluded) it times
+column in a 4 m x 3 m tank; laminar + SPS, symplectic) at about 25k, 100k and 400k particles, with
+the paper's scheme (DBC, MLS every 30 steps) or the modern one (registry.SCHEME_PRESETS). Each size runs in a fresh subprocess: after a warm-up (compile excluded) it times
 a fixed number of steps and reports the peak resident memory above the idle (warmed) process.
 """
 
@@ -25,7 +25,7 @@ gravity: [0.0, -9.81]
 rho0: 1000.0
 eos: {{gamma: 7, coef_sound: 10}}
 viscosity: {{model: laminar_sps, nu: 1.0e-6, cs: 0.12, ci: 0.0066}}
-density_filter: {{model: mls, every: 30}}
+scheme: {scheme}
 time: {{end: 1.0, cfl: 0.2, snapshot_every: 1.0, probe_every: 1.0}}
 fluid:
   - box: [[0.0, 0.0], [1.0, 2.0]]
@@ -59,33 +59,34 @@ def _reset_peak_rss():
         return False
 
 
-def measure(target, steps, threads):
+def measure(target, steps, threads, scheme="paper"):
     """Run one size in this process; returns the result row."""
     from .case import parse_case
     from .run import set_threads
     from .solver import Simulation
     threads = set_threads(threads)
-    warm = Simulation.from_case(parse_case(CASE_TEMPLATE.format(dx=0.05, layers=LAYERS)))
+    warm = Simulation.from_case(parse_case(CASE_TEMPLATE.format(dx=0.05, layers=LAYERS, scheme=scheme)))
     warm.advance(1.0, WARMUP_STEPS)
     del warm
     idle = _rss_bytes("VmRSS:")
     _reset_peak_rss()
-    sim = Simulation.from_case(parse_case(CASE_TEMPLATE.format(dx=dx_for(target), layers=LAYERS)))
+    sim = Simulation.from_case(parse_case(CASE_TEMPLATE.format(dx=dx_for(target), layers=LAYERS,
+                                                               scheme=scheme)))
     sim.advance(1.0, WARMUP_STEPS)
     t0 = time.perf_counter()
     done = sim.advance(1.0, steps)
     seconds = time.perf_counter() - t0
     peak = _rss_bytes("VmHWM:")
     return {"particles": sim.n, "fluid": sim.counts["fluid"], "steps": done, "seconds": seconds,
-            "particle_steps_per_s": sim.n * done / seconds, "threads": threads,
+            "particle_steps_per_s": sim.n * done / seconds, "threads": threads, "scheme": scheme,
             "bytes_per_particle": (peak - idle) / sim.n}
 
 
-def run_bench(sizes=None, steps=None, threads=None):
+def run_bench(sizes=None, steps=None, threads=None, scheme="paper"):
     """Yield one row per size, each measured in its own subprocess."""
     for target in sizes or DEFAULT_SIZES:
         cmd = [sys.executable, "-m", "sphcore.bench", str(target), str(steps or DEFAULT_STEPS),
-               str(threads or 0)]
+               str(threads or 0), scheme]
         out = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy())
         if out.returncode != 0:
             raise RuntimeError(f"bench at {target} particles failed: {out.stderr.strip()[-500:]}")
@@ -94,4 +95,4 @@ def run_bench(sizes=None, steps=None, threads=None):
 
 if __name__ == "__main__":
     target, n_steps, n_threads = (int(v) for v in sys.argv[1:4])
-    print(json.dumps(measure(target, n_steps, n_threads or None)))
+    print(json.dumps(measure(target, n_steps, n_threads or None, sys.argv[4])))

@@ -11,6 +11,7 @@ import math
 import sys
 
 from . import __version__
+from .registry import SCHEME
 
 
 class CliError(Exception):
@@ -71,6 +72,8 @@ def build_parser():
                    help="comma-separated target particle counts (default 25000,100000,400000)")
     b.add_argument("--steps", type=int, default=None, help="timed steps per size")
     b.add_argument("--threads", type=_threads, default=None)
+    b.add_argument("--scheme", choices=SCHEME.names, default=SCHEME.default,
+                   help="numerical scheme (registry.SCHEME_PRESETS; default: the paper's)")
     return p
 
 
@@ -124,11 +127,13 @@ def cmd_schema(args):
 
 def cmd_bench(args):
     from .bench import run_bench
-    for row in run_bench(sizes=args.sizes, steps=args.steps, threads=args.threads):
+    for row in run_bench(sizes=args.sizes, steps=args.steps, threads=args.threads,
+                         scheme=args.scheme):
         if args.json:
             print(json.dumps(row), flush=True)
         else:
-            print(f"{row['particles']:>8d} particles ({row['fluid']} fluid): {row['steps']} steps, "
+            print(f"{row['particles']:>8d} particles ({row['fluid']} fluid), {row['scheme']} scheme: "
+                  f"{row['steps']} steps, "
                   f"{row['seconds'] / row['steps'] * 1e3:.2f} ms/step, "
                   f"{row['particle_steps_per_s'] / 1e6:.3f} M particle-steps/s, "
                   f"{row['bytes_per_particle']:.0f} B/particle", flush=True)
