@@ -29,6 +29,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from sphcore.registry import SCHEME, SCHEME_PRESETS
+
 BODY_NAME = "hull"
 SURFACE_PROBE = "wake"
 FORCE_PROBE = "drag"
@@ -277,8 +279,15 @@ def _box(x0, z0, x1, z1):
 
 
 def case_document(plan: CasePlan, spec: dict) -> dict:
-    """The sphcore case file (docs/interfaces.md) of a plan, as a YAML-ready mapping."""
+    """The sphcore case file (docs/interfaces.md) of a plan, as a YAML-ready mapping.
+
+    physics.scheme (default paper) is written to the case, and the sections its preset sets
+    (registry.SCHEME_PRESETS) replace the config's: the scheme decides them.
+    """
     phys = spec["physics"]
+    scheme = phys.get("scheme", SCHEME.default)
+    numerics = {"density_filter": dict(phys["density_filter"]),
+                "density_diffusion": dict(phys["density_diffusion"]), **SCHEME_PRESETS[scheme]}
     g = float(spec["gravity_m_per_s2"])
     layers = int(phys["boundary_layers"])
     x_aft, x_bow = plan.x_transom0_m, plan.x_transom0_m - plan.body_length_m
@@ -291,8 +300,8 @@ def case_document(plan: CasePlan, spec: dict) -> dict:
         "rho0": phys["rho0"],
         "eos": {"gamma": phys["gamma"], "coef_sound": phys["coef_sound"]},
         "viscosity": dict(phys["viscosity"]),
-        "density_filter": dict(phys["density_filter"]),
-        "density_diffusion": dict(phys["density_diffusion"]),
+        "scheme": scheme,
+        **numerics,
         "time": {"end": round(plan.end_s, 6), "cfl": phys["cfl"],
                  "snapshot_every": round(plan.snapshot_every_s, 6),
                  "probe_every": round(plan.probe_every_s, 6)},

@@ -107,6 +107,7 @@ def test_physics_enums_are_the_registry_options():
     from sphcore import registry
     physics = SCHEMA["properties"]["physics"]["properties"]
     assert physics["kernel"]["enum"] == list(registry.KERNEL.names)
+    assert physics["scheme"]["enum"] == list(registry.SCHEME.names)
     for key, choice in (("viscosity", registry.VISCOSITY), ("density_filter", registry.DENSITY_FILTER),
                         ("density_diffusion", registry.DENSITY_DIFFUSION)):
         assert physics[key]["properties"]["model"]["enum"] == list(choice.names), key

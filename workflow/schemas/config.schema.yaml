@@ -78,6 +78,10 @@ properties:
           model: {enum: [none, molteni, fourtakas]}
           delta: {$ref: "#/$defs/positive"}
       boundary_layers: {type: integer, minimum: 1, maximum: 10}
+      scheme:
+        enum: [paper, modern]
+        default: paper
+        description: "paper (DBC, MLS, as the config) or modern (mDBC, delta-SPH, shifting: the preset of sphcore.registry.SCHEME_PRESETS replaces density_filter and density_diffusion)"
 
   probes:
     type: object
