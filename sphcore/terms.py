@@ -83,9 +83,13 @@ def density_diffusion(ddt, drho_ji, mf, inv_rho_j):
 
 @njit(cache=True, inline="always")
 def hydrostatic_density_difference(rho0, hydro, gamma, dz):
-    """rho_ji^H = rho0 [(1 + rho0 g (z_i - z_j) / B)^(1/gamma) - 1], hydro = rho0 g / B
-    (Fourtakas et al. 2019)."""
-    return rho0 * ((1.0 + hydro * dz) ** (1.0 / gamma) - 1.0)
+    """rho_ji^H = rho0 [(1 + x)^(1/gamma) - 1], x = rho0 g (z_i - z_j) / B, hydro = rho0 g / B
+    (Fourtakas et al. 2019), by its Taylor series to x^3: within the kernel support |x| <=
+    gamma g 2h / c0^2 (about 1e-2 at coef_sound = 10), so the series is exact to about x^4 / 100
+    of rho0 and costs no power function per pair."""
+    x = hydro * dz
+    a = 1.0 / gamma
+    return rho0 * a * x * (1.0 + (a - 1.0) * x * (0.5 + (a - 2.0) * x / 6.0))
 
 
 @njit(cache=True, inline="always")

@@ -100,10 +100,12 @@ def test_density_diffusion_and_hydrostatic_part():
     got = -terms.density_diffusion(ddt, RHO_J - RHO_I, M * F_Q1, 1.0 / RHO_J)
     assert got == approx(expected)
     assert got > 0.0                                       # denser neighbour raises rho_i
-    rho0, g, b, gamma, dz = 1000.0, 9.81, 1.0e5, 7.0, 0.3  # i 0.3 m above j
+    # i 2h = 0.052 m above j, c0 = 10 m/s (a slow case, the largest x): x = rho0 g dz / B = 0.036
+    rho0, g, gamma, dz = 1000.0, 9.81, 7.0, 0.052
+    b = 10.0 ** 2 * rho0 / gamma
     expected_h = rho0 * (1.0 + rho0 * g * dz / b) ** (1.0 / gamma) - rho0
     got_h = terms.hydrostatic_density_difference(rho0, rho0 * g / b, gamma, dz)
-    assert got_h == approx(expected_h) and got_h > 0.0
+    assert got_h > 0.0 and abs(got_h - expected_h) < 1e-6 * rho0     # series to x^3
 
 
 def test_convective_dt_term():
