@@ -159,3 +159,20 @@ def test_verification_target_dry_run(tmp_path):
     for rule in ("verify_simulate", "verify_taylor_green_run", "verify_convergence", "verify_ablation",
                  "verification"):
         assert rule in res.stdout, rule
+
+
+def test_every_compare_rule_names_a_registered_family():
+    """The `family` param of each verify_compare rule is a key of the registry, and each family's
+    module provides the comparison the registry calls."""
+    import re
+
+    smk = (ROOT / "workflow/rules/verification.smk").read_text()
+    used = set(re.findall(r'family="(\w+)"', smk))
+    assert used and used <= set(V.FAMILIES), used - set(V.FAMILIES)
+    for name, fam in V.FAMILIES.items():
+        assert fam.name == name and fam.compare is fam.module.compare
+
+
+def test_unknown_family_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="unknown verification family"):
+        V.run_comparison("no_such_family", {}, {"rows": str(tmp_path / "rows.csv")}, {"references": {}})

@@ -1,0 +1,81 @@
+"""Dam-break impact pressure, Lobovsky et al. (2014), H = 300 mm, sensor 2, against the
+percentile band of the repeated experiments (resources/verification/; docs/verification.md)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from sphcore.study.verification.table import G, _fig, _save, read_run, row
+
+
+def lobovsky_series(run, H=0.3, rho0=1000.0, smooth_s=1e-3, probe="sensor2"):
+    """p* = p / (rho0 g H) at sensor 2 (mean over its face points), moving-averaged over
+    ``smooth_s``, against T = t sqrt(g/H)."""
+    pr = run["probes"][probe]
+    t = pr["t"]
+    p = np.nanmean(pr["p"], axis=1) / (rho0 * G * H)
+    p = np.where(np.isfinite(p), p, 0.0)  # no fluid near the sensor yet: p = 0
+    n = max(1, int(round(smooth_s / np.median(np.diff(t)))))
+    ps = np.convolve(p, np.ones(n) / n, mode="same")
+    return pd.DataFrame({"t_s": t, "T": t * math.sqrt(G / H), "p_star": ps, "p_star_raw": p})
+
+
+def first_above(T, p, level):
+    idx = np.flatnonzero(np.asarray(p) > level)
+    return float(np.asarray(T)[idx[0]]) if idx.size else math.nan
+
+
+def lobovsky_rows(series, ref, spec) -> list:
+    tol = spec["tolerances"]
+    T, p = series["T"].to_numpy(), series["p_star"].to_numpy()
+    rT = ref["T"].to_numpy()
+    level = spec["arrival_level"]
+    arr = first_above(T, p, level)
+    band = (first_above(rT, ref["p97.5"], level), first_above(rT, ref["p2.5"], level))
+    band = (band[0] - tol["arrival_slack_T"], band[1] + tol["arrival_slack_T"])
+    rows = [row("Lobovsky H=300", f"impact arrival T (p* first > {level}), sensor 2", arr,
+                band, band, "band", "T", "band: the 97.5 % / 2.5 % curves' arrival, +- the sampling slack")]
+    lo, hi = spec["peak_window_T"]
+    sel, rsel = (T >= lo) & (T <= hi), (rT >= lo) & (rT <= hi)
+    peak = float(p[sel].max()) if sel.any() else math.nan
+    pband = (float(ref["p2.5"][rsel].max()), float(ref["p97.5"][rsel].max()))
+    rows.append(row("Lobovsky H=300", "peak p* at sensor 2 (1 ms average)", peak, pband, pband, "band",
+                    "p*", "band: peaks of the 2.5 % and 97.5 % curves of ~100 runs"))
+    lo, hi = spec["plateau_window_T"]
+    sel, rsel = (T >= lo) & (T <= hi), (rT >= lo) & (rT <= hi)
+    mband = (float(ref["p2.5"][rsel].mean()), float(ref["p97.5"][rsel].mean()))
+    rows.append(row("Lobovsky H=300", f"mean p* over {lo}<=T<={hi} (after the impact)",
+                    float(p[sel].mean()) if sel.any() else math.nan, mband, mband, "band", "p*",
+                    "band: window means of the 2.5 % and 97.5 % curves"))
+    return rows
+
+
+def lobovsky_figure(series, ref, out_png, out_pdf=None):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    sel = ref["T"] <= series["T"].max()
+    ax.fill_between(ref["T"][sel], ref["p2.5"][sel], ref["p97.5"][sel], color="0.8",
+                    label="Lobovsky et al. 2014, 2.5-97.5 %")
+    ax.plot(ref["T"][sel], ref["median"][sel], "k-", lw=0.8, label="median")
+    ax.plot(series["T"], series["p_star"], "C3-", lw=1, label="SPH (1 ms average)")
+    ax.set(xlabel="T = t sqrt(g/H)", ylabel="p / (rho g H)", xlim=(2.0, series["T"].max()),
+           title="H = 300 mm, sensor 2 (15 mm)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    _save(fig, out_png, out_pdf)
+
+
+def compare(inputs: dict, outputs: dict, vconfig: dict, refs: dict) -> list:
+    """Rows of the Lobovsky run (inputs["run"]), its p*(T) series (outputs["series"]), figure."""
+    s = lobovsky_series(read_run(inputs["run"]), vconfig["lobovsky"]["depth_m"])
+    s.to_csv(outputs["series"], index=False)
+    rows = lobovsky_rows(s, refs["lobovsky_sensor2"], vconfig["lobovsky"])
+    lobovsky_figure(s, refs["lobovsky_sensor2"], *_fig(outputs, "figure"))
+    return rows
