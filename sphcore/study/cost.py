@@ -1,0 +1,86 @@
+"""Size and cost of the study's cases: exact particle counts, estimated time steps, the cost at a
+measured particle-step rate, and the batch time limit of a case (the simulate rule's ``runtime``).
+
+``python -m sphcore.study.cost CONFIG.yaml [RATE]`` (or ``python -m sphcore.study.transom``)
+prints the plan of a study with these estimates. The case geometry itself is derived by
+:mod:`sphcore.study.transom`; the names here are also reachable as ``transom.<name>``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from sphcore.study.transom import CasePlan, case_yaml, plan_case, study_cases
+
+
+def particle_counts(plan: CasePlan, spec: dict) -> dict:
+    """Exact particle counts of a case (sphcore.geometry.build_particles on its case file)."""
+    from sphcore.case import parse_case
+    from sphcore.geometry import build_particles
+
+    kind = build_particles(parse_case(case_yaml(plan, spec))).kind
+    return {"fluid": int(np.sum(kind == 0)), "wall": int(np.sum(kind == 1)),
+            "body": int(np.sum(kind == 2))}
+
+
+def estimated_steps(plan: CasePlan, cfl: float = 0.2) -> int:
+    """t_end / dt with dt = CFL h / (1.05 c0 + 2.5 U): the sphcore time step (DESIGN.md section
+    2) with its local sound speed and h |u_ij . r_ij| / r^2 term as measured on two quick cases
+    (FrT1.50: 6333 steps, FrL2.85_trim4.0: 11117 steps, within 4%)."""
+    dt = cfl * plan.h_m / (1.05 * plan.c0_m_per_s + 2.5 * plan.speed_m_per_s)
+    return int(math.ceil(plan.end_s / dt))
+
+
+def estimate(spec: dict, rate: float = 0.9e6) -> dict:
+    """Size and cost of a case at ``rate`` particle-steps per second (0.9e6: sphcore on this
+    2-core machine, one job of 2 threads, measured on the quick cases)."""
+    plan = plan_case(spec)
+    parts = particle_counts(plan, spec)
+    n = sum(parts.values())
+    steps = estimated_steps(plan, spec["physics"]["cfl"])
+    return {"case": plan.name, "particles": n, "fluid": parts["fluid"],
+            "T_over_dx": plan.draft_over_dx, "dx_m": plan.dx_m, "U_m_per_s": plan.speed_m_per_s,
+            "depth_m": plan.depth_m, "depth_froude": plan.depth_froude,
+            "tank_length_m": plan.tank_length_m, "end_s": plan.end_s, "steps": steps,
+            "cost_s": n * steps / rate}
+
+
+def plan_table(config: dict, rate: float = 0.9e6):
+    """A pandas table of every case's size and estimated cost."""
+    import pandas as pd
+
+    return pd.DataFrame([estimate(spec, rate) for spec in study_cases(config).values()])
+
+
+def main(argv=None):
+    """``python -m sphcore.study.cost CONFIG.yaml [RATE]``: print the plan of a study."""
+    import sys
+
+    import pandas as pd
+
+    argv = sys.argv[1:] if argv is None else argv
+    config = yaml.safe_load(Path(argv[0]).read_text())
+    rate = float(argv[1]) if len(argv) > 1 else 0.9e6
+    table = plan_table(config, rate)
+    with pd.option_context("display.width", 200, "display.max_columns", 20):
+        print(table.round(3).to_string(index=False))
+    print(f"total estimated cost: {table.cost_s.sum():.0f} s at {rate:.2g} particle-steps/s; "
+          f"largest case {table.cost_s.max():.0f} s")
+
+
+def runtime_minutes(spec: dict, rate_per_thread: float, threads: int, safety: float,
+                    minimum: int) -> int:
+    """A batch time limit for one case: safety x (fluid particles ~ tank area / dx^2, times
+    the estimated steps) / (rate x threads), in whole minutes, at least ``minimum``."""
+    plan = plan_case(spec)
+    n = plan.tank_length_m * plan.depth_m / plan.dx_m**2
+    seconds = safety * n * estimated_steps(plan, spec["physics"]["cfl"]) / (rate_per_thread * threads)
+    return max(int(minimum), int(math.ceil(seconds / 60.0)))
+
+
+if __name__ == "__main__":
+    main()
