@@ -20,10 +20,10 @@ still_water:                   # config/verification/still_water.yaml
   window_start_s: 2.0          # settled window 2-3 s (the start lattice relaxes in the first ~1.5 s)
   tolerances:
     pressure_rel: 0.04         # the SPH pressure gradient on a disordered set at h = 1.3 dx is not exactly
-                               # grad P (lattice consistency sum 1.0105, tests/test_kernels.py); a missing
-                               # term or a wrong g or B is off by far more (tests/test_still_water.py)
+                               # grad P (lattice consistency sum 1.0105, tests/core/test_kernels.py); a missing
+                               # term or a wrong g or B is off by far more (tests/core/physics/test_still_water.py)
     level_over_dx: 0.25        # the gauge threshold was calibrated to read still water within dx/4
-    max_speed_over_sqrt_gh: 0.06   # square-lattice relaxation peaks at ~0.06 sqrt(gH) (tests/test_still_water.py)
+    max_speed_over_sqrt_gh: 0.06   # square-lattice relaxation peaks at ~0.06 sqrt(gH) (tests/core/physics/test_still_water.py)
     rms_speed_over_sqrt_gh: 0.015  # an unbalanced pressure or a sign error gives O(sqrt(gH))
     ke_end_over_peak: 0.5      # the relaxation's energy must decay: at the end at most half its peak
     min_wall_distance_over_dx: 0.5 # fluid starts 1 dx from the wall particles; closer than dx/2 (the
@@ -39,7 +39,7 @@ poiseuille:                    # config/verification/poiseuille.yaml; Morris et 
   tolerances:
     l2_over_uref: 0.03         # O(dx^2) error of the viscous operator and the wall representation at
                                # L/dx = 20 (a factor error in the viscous term doubles u_max; a slipping
-                               # wall raises it by ~10 %) (tests/test_poiseuille.py)
+                               # wall raises it by ~10 %) (tests/core/physics/test_poiseuille.py)
     mid_over_uref: 0.02        # the series is exact; 2 % of u_max is the discretisation budget at L/dx = 20
 
 couette:                       # config/verification/couette.yaml; Morris et al. 1997
@@ -73,7 +73,7 @@ dam_break:                     # config/verification/dam_break_dx{0.04,0.02,0.01
   tolerances:
     front_speed_rel: 0.10      # the table's T are good to +-0.02 (slope over 1.3 in T: +-3 %), its Z to a
                                # quarter inch; the shallow-water value 2 and a missing sqrt(2) in g are both
-                               # far outside (tests/test_dam_break.py)
+                               # far outside (tests/core/physics/test_dam_break.py)
     max_shift_T: 0.35          # the experiment's gate takes time to lift: SPH (instantaneous release) leads by
                                # an offset in T (Lethe adds 0.175 for the gate; reference README)
     front_residual_Z: 0.15     # once shifted, the shape: about 2 SPH sampling steps in Z at the front's speed

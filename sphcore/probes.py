@@ -24,7 +24,7 @@ from .state import (AX, AZ, BODY, BODY_INDEX, FLUID, KIND, P_B, P_GAMMA, P_H, P_
 
 # phi at a still-water surface of the dx lattice (top particle dx/2 below it) is 0.50 for the
 # cubic spline (h = 1.3 dx); 0.40 reads the still level 0.18 dx above it (within dx/4,
-# tests/test_probes.py) and stays below the ~0.5 found at a bed, so lines may start at the bed.
+# tests/core/test_probes.py) and stays below the ~0.5 found at a bed, so lines may start at the bed.
 SURFACE_THRESHOLD = 0.4
 
 

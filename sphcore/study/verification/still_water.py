@@ -46,7 +46,7 @@ def still_water_rows(run, spec) -> list:
     late = d["t"] >= w0 - 1e-9
     rows.append(row(name, "max particle speed in the window / sqrt(gH)", float(d["max_speed"][late].max()) / c,
                     0.0, tol["max_speed_over_sqrt_gh"], "max", "-",
-                    "square start lattice relaxes (tests/test_still_water.py)"))
+                    "square start lattice relaxes (tests/core/physics/test_still_water.py)"))
     last = run["snaps"][-1]
     fl = last["kind"] == 0
     rms = math.sqrt(np.mean(last["u"][fl] ** 2 + last["w"][fl] ** 2)) / c

@@ -9,7 +9,7 @@ import pytest
 
 from sphcore.cli import main
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "dam_break.yaml"
 
 TINY = """

@@ -13,7 +13,7 @@ from sphcore.state import BODY, FLUID, WALL
 from sphcore.geometry import (body_aft_point, body_points, build_particles, domain_bounds,
                               inside_body, lattice_axis)
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 DX = 0.1
 TIME = {"end": 1.0, "snapshot_every": 0.1, "probe_every": 0.1}
 

@@ -28,7 +28,7 @@ from sphcore import state as S
 from sphcore.case import load_case
 from sphcore.solver import Simulation
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 A, G = 1.0, 9.81
 T_SCALE = math.sqrt(2.0 * G / A)
 

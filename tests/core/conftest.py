@@ -1,4 +1,5 @@
-"""Shared fixtures for the verification tests.
+"""Fixtures shared by the tests of the sphcore package (tests/core: unit tests; tests/core/physics:
+physics checks). tests/study and tests/workflow do not use them; tests/workflow has its own.
 
 The numba kernels are compiled with cache=True, so the first test that runs a simulation pays the
 compile (~30 s on a cold cache, 2 cores) and every later test and session reuses it (no warm-up

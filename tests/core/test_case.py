@@ -12,7 +12,7 @@ import yaml
 from sphcore.case import (Block, Body, CaseError, Eos, ForceProbe, Motion, PressureProbe, SurfaceProbe, Tank,
                           case_sha256, load_case, parse_case)
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 BASE = {
     "name": "t",
