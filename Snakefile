@@ -1,5 +1,5 @@
 # transom-sph: the study of Dashtimanesh & Ghadimi (2014), "SPS turbulent modeling of high speed
-# transom stern flow", from one config. Layout: DESIGN.md section 1; usage: docs/study.md.
+# transom stern flow", from one config. Layout: docs/design.md section 1; usage: README.md, "The transom study".
 #   .venv/bin/snakemake --profile workflow/profiles/default                      # quick study
 #   .venv/bin/snakemake --profile workflow/profiles/default --configfile config/paper.yaml
 #   .venv/bin/snakemake --profile workflow/profiles/default --report results/report.html

@@ -28,7 +28,7 @@ def particle_counts(plan: CasePlan, spec: dict) -> dict:
 
 
 def estimated_steps(plan: CasePlan, cfl: float = 0.2) -> int:
-    """t_end / dt with dt = CFL h / (1.05 c0 + 2.5 U): the sphcore time step (DESIGN.md section
+    """t_end / dt with dt = CFL h / (1.05 c0 + 2.5 U): the sphcore time step (docs/design.md section
     2) with its local sound speed and h |u_ij . r_ij| / r^2 term as measured on two quick cases
     (FrT1.50: 6333 steps, FrL2.85_trim4.0: 11117 steps, within 4%)."""
     dt = cfl * plan.h_m / (1.05 * plan.c0_m_per_s + 2.5 * plan.speed_m_per_s)

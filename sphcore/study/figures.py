@@ -1,7 +1,7 @@
 """Every figure of the study, drawn from the tables of sphcore.study.surface and .metrics.
 
 :func:`draw` saves one figure as PNG and PDF. Reference curves come only from formulas with
-their source in the legend (linear theory, DESIGN.md section 3; Savitsky's wake formulas from
+their source in the legend (linear theory, docs/design.md section 3; Savitsky's wake formulas from
 sphcore.study.savitsky where that module implements them); the paper's experimental and
 level-set references (Maki 2006, Maki et al. 2006) are not in the public data and are not drawn.
 """
@@ -21,7 +21,7 @@ from sphcore.study import savitsky  # noqa: E402
 from sphcore.study.transom import read_plan  # noqa: E402
 
 STOKES_LIMIT = 0.142  # H/lambda of the steepest Stokes wave in deep water (Michell 1893)
-LINEAR = "linear theory (DESIGN.md §3)"
+LINEAR = "linear theory (docs/design.md section 3)"
 NO_PUBLISHED = "paper's references (Maki 2006 exp., Maki et al. 2006 level set): not public"
 
 
@@ -56,7 +56,7 @@ def _note(ax, text):
 
 def linear_surface(xi, plan) -> np.ndarray:
     """Linear dry-transom wave above the transom's lower edge, Z_FS - Z_T = T - T cos(k xi),
-    with the finite-depth k of the case's tank (DESIGN.md section 3, tau = 0)."""
+    with the finite-depth k of the case's tank (docs/design.md section 3, tau = 0)."""
     k = 2.0 * math.pi / plan.wavelength_m if math.isfinite(plan.wavelength_m) else math.nan
     return plan.draft_m * (1.0 - np.cos(k * np.asarray(xi, dtype=float)))
 

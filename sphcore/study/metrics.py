@@ -1,8 +1,8 @@
 """Wake metrics from gauge series: mean profile, RMS (Eq. 17), first crest, wavelength, slope.
 
-Conventions (DESIGN.md section 3): ``z`` is the surface elevation z_s(t, xi) sampled by the gauge
-(NaN where the gauge found no water), xi the distance behind the transom; zeta = z_s - z_still
-is the elevation about the still-water line; T the transom draft.
+Conventions (docs/design.md section 3): ``z`` is the surface elevation z_s(t, xi) sampled by the
+gauge (NaN where the gauge found no water), xi the distance behind the transom; zeta = z_s -
+z_still is the elevation about the still-water line; T the transom draft.
 """
 
 from __future__ import annotations

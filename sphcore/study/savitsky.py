@@ -17,7 +17,7 @@ Those formulas give H/B (wake height over beam) as a function of X/B, the speed 
 C_V = U / sqrt(g B), the trim angle and the mean wetted length-beam ratio. Neither paper, nor
 any published source restating their equations and coefficients (theses, conference papers,
 open-source planing codes), was found in the stored material this project can read; the
-searches made are listed in ``resources/savitsky/README.md``. DESIGN.md section 3 forbids
+searches made are listed in ``resources/savitsky/README.md``. docs/design.md section 3 forbids
 writing the coefficients from memory, so:
 
 * :func:`centerline_profile` and :func:`quarter_beam_profile` keep the intended signature but
@@ -44,7 +44,7 @@ Marine Technology 1(1) 71-95, as coded in
 
 :func:`speed_coefficient_from_froude_length`: C_V = Fr_L sqrt(L / B), which follows from the
 definitions Fr_L = U / sqrt(g L) and C_V = U / sqrt(g B) (algebra, no empirical content). For
-the 2D study B and L are nominal config values (DESIGN.md section 3) and must be stated with
+the 2D study B and L are nominal config values (docs/design.md section 3) and must be stated with
 every figure.
 """
 
@@ -113,7 +113,7 @@ def _unavailable(name: str):
     raise SavitskyFormulaUnavailable(
         f"{name}: the Savitsky (1988) / Savitsky & Morabito (2010) wake equations are not "
         f"implemented because no citable source of their coefficients was found; see {_README}. "
-        "Do not substitute coefficients from memory (DESIGN.md section 3)."
+        "Do not substitute coefficients from memory (docs/design.md section 3)."
     )
 
 

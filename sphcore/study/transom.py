@@ -1,7 +1,7 @@
 """Froude numbers -> transom cases: tank, body, draft, speed, trim, run time and probes.
 
 Every length of a case is derived from the study config (config/config.yaml, schema in
-workflow/schemas/config.schema.yaml) and the physics of the transom wave (DESIGN.md section 3):
+workflow/schemas/config.schema.yaml) and the physics of the transom wave (docs/design.md section 3):
 
 * speed from the Froude number: U = Fr_T sqrt(g T) (draft sweep) or U = Fr_L sqrt(g L);
 * Fr_T tank depth H from the depth Froude number Fr_H = U / sqrt(g H) <= ``max_depth_froude``
@@ -85,7 +85,8 @@ def group_velocity_ratio(kh: float) -> float:
 def linear_profile(xi, draft: float, speed: float, tau_rad: float = 0.0, g: float = 9.81):
     """Linear dry-transom wave, deep water: zeta = -T cos(k xi) - (tau/k) sin(k xi), k = g/U^2.
 
-    zeta is about the still-water line, xi the distance behind the transom (DESIGN.md section 3).
+    zeta is about the still-water line, xi the distance behind the transom (docs/design.md
+    section 3).
     """
     k = g / speed**2
     xi = np.asarray(xi, dtype=float)

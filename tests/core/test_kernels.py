@@ -1,4 +1,4 @@
-"""Smoothing kernels (DESIGN.md section 2): normalisation, support, gradient, lattice sums.
+"""Smoothing kernels (docs/design.md section 2): normalisation, support, gradient, lattice sums.
 
 Every check is against an exact value: the plane integral of W is 1 (Gauss-Legendre on the
 polynomial pieces of W(r) r, exact to round-off), W and F vanish for q >= 2, F r is dW/dr (central
@@ -26,7 +26,7 @@ def f_of(kernel, r, h=H):
 
 
 def reference_w(name, q, h=H):
-    """The formulas of DESIGN.md section 2, written out independently."""
+    """The formulas of docs/design.md section 2, written out independently."""
     q = np.asarray(q, dtype=float)
     if name == "cubic_spline":
         a = 10.0 / (7.0 * math.pi * h * h)
