@@ -75,13 +75,13 @@ dam_break:                     # config/verification/dam_break_dx{0.04,0.02,0.01
                                # quarter inch; the shallow-water value 2 and a missing sqrt(2) in g are both
                                # far outside (tests/core/physics/test_dam_break.py)
     max_shift_T: 0.35          # the experiment's gate takes time to lift: SPH (instantaneous release) leads by
-                               # an offset in T (Lethe adds 0.175 for the gate; reference README)
+                               # an offset in T (Lethe adds 0.175 for the gate; docs/verification.md)
     front_residual_Z: 0.15     # once shifted, the shape: about 2 SPH sampling steps in Z at the front's speed
     height_eta: 0.06           # one gauge mark of the table (a quarter inch over 2a = 0.056 in eta)
     ko_front_speed_rel: 0.24   # M&M's slope over this window is 20 % above K&O's (1.30 vs 1.08: two experiments
                                # of the same n^2 = 2 collapse disagree), plus +-4 % of digitisation (+-0.03 Z
                                # over 1.6 in T, 30 frame/s video)
-    ko_front_residual_Z: 0.30  # K&O and M&M themselves differ by up to 0.3 in Z for T > 2.3 (reference README)
+    ko_front_residual_Z: 0.30  # K&O and M&M themselves differ by up to 0.3 in Z for T > 2.3 (docs/verification.md)
 
 lobovsky:                      # config/verification/lobovsky_h300.yaml
   depth_m: 0.3

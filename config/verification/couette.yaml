@@ -1,5 +1,5 @@
 # Verification: transient Couette flow, Morris, Fox & Zhu (1997) J. Comput. Phys. 136:214-226, section 5.1
-# (series solution and check values: /work/shared/reference/data/README.md section 4.3).
+# (series solution and check values: docs/verification.md, "Reference solutions").
 # Plate z = 0 fixed (the first layer of a tank's bottom wall); plate z = L = 1 mm a body (its first layer at z = L)
 # moving at V0 = 2.5e-5 m/s from t = 0 (ramp 0), periodic in x (the body moves across the seam), nu = 1e-6,
 # laminar viscosity only, no density filter, no gravity, dx = L/20, c0 = 1e-3 m/s (Mach 0.025 on V0).

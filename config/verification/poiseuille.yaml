@@ -1,5 +1,5 @@
 # Verification: transient plane Poiseuille flow, Morris, Fox & Zhu (1997) J. Comput. Phys. 136:214-226, section 5.1
-# (series solution and check values: /work/shared/reference/data/README.md section 4.2).
+# (series solution and check values: docs/verification.md, "Reference solutions").
 # Plates at z = 0 and z = L = 1 mm (the first wall-particle layers: inner box [dx/2, L - dx/2]), periodic in x,
 # body force F = 2e-4 m/s^2 along x, nu = 1e-6, laminar viscosity only, no density filter, dx = L/20, c0 = 1e-3 m/s
 # (Mach 0.025 on u_max = 2.5e-5 m/s). Snapshots every 0.0225 s hold the profiles at the check times 0.0225, 0.045,

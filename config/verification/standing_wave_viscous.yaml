@@ -1,6 +1,6 @@
 # Verification: linear standing wave (sloshing mode 1) in a rectangular tank, L = 1 m, depth h = 0.5 m:
 # eta = A cos(pi x / L) cos(omega t), omega^2 = g k tanh(k h), k = pi/L: T1 = 1.1818 s (Lamb 1932, Hydrodynamics
-# section 257; /work/shared/reference/data/README.md section 4.5). A = 0.025 m (kA = 0.079, A/h = 0.05), dx = 0.02,
+# section 257; docs/verification.md, "Reference solutions"). A = 0.025 m (kA = 0.079, A/h = 0.05), dx = 0.02,
 # laminar viscosity only, MLS. nu = 5e-3: the amplitude decay against the viscous rate (interior 2 nu k^2 plus the Stokes layers of the no-slip walls and bottom).
 # Started at rest from the cosine surface (the linear solution at t = 0). Surface gauges at x = 0.1, 0.5, 0.9 m.
 name: verify-standing-wave-viscous

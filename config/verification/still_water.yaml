@@ -1,4 +1,4 @@
-# Verification: still water in a tank (reference: hydrostatics, /work/shared/reference/data/README.md section 4.1:
+# Verification: still water in a tank (reference: hydrostatics, docs/verification.md:
 # p(z) = rho0 g (H - z), surface at z = H, kinetic energy -> 0, fluid kept off the walls).
 # The parameters of tests/core/physics/test_still_water.py (1 m x 0.5 m of water, dx = 0.02, 25 particles deep, the paper's
 # model: laminar + SPS, MLS every 30 steps), run to 3 s so the residual kinetic energy can be seen decaying.

@@ -1,5 +1,5 @@
 # Verification: 2D Taylor-Green vortex (Taylor & Green 1937; the standard SPH form, e.g. Adami, Hu & Adams 2013,
-# J. Comput. Phys. 241:292-307, section 4.1; formulas: /work/shared/reference/data/README.md section 4.4).
+# J. Comput. Phys. 241:292-307, section 4.1; formulas: docs/verification.md).
 # Periodic square L = 1 m, U = 1 m/s, nu = 0.01 m^2/s (Re = 100), dx = L/50, no walls, no gravity.
 # u = -U cos(kx) sin(kz), w = U sin(kx) cos(kz), k = 2 pi / L: the kinetic energy decays as exp(-4 nu k^2 t)
 # = exp(-16 pi^2 nu t / L^2) (rate 1.579 1/s). The initial velocity and pressure are not settable from a case file:

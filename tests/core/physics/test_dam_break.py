@@ -7,7 +7,7 @@ Z = x_front / a, with the front the largest x of any fluid particle, sampled eve
 
 Why slope and a bounded time shift: the experiment's gate takes time to lift, so measured fronts
 start late and SPH (an instantaneous release) leads them by an offset in T (Lethe adds 0.175 for
-the gate opening; the reference README advises judging slope and shape). So
+the gate opening; docs/verification.md: judge the slope and the shape). So
 - the front speed dZ/dT by least squares over 1.4 <= T <= 2.7 (15 SPH samples, 8 table points)
   must match the table's within 10 % (measured +0.7 %; the shallow-water Ritter value 2 and a
   missing sqrt(2) in g would both be far outside),

@@ -28,7 +28,7 @@ CHECKS = [(0.0225, 4.466e-6), (0.045, 8.469e-6), (0.1125, 1.650e-5), (0.225, 2.2
 
 
 def series(z, t, terms=200):
-    """Morris et al. (1997), in the sign convention of the reference README (u > 0 for F > 0)."""
+    """Morris et al. (1997), in the sign convention of docs/verification.md (u > 0 for F > 0)."""
     u = FX / (2.0 * NU) * z * (L - z)
     for n in range(terms):
         k = 2 * n + 1
@@ -49,7 +49,7 @@ def poiseuille_case(make_case):
 
 
 def test_series_check_values():
-    """The series itself against the reference README's check values (mid-channel)."""
+    """The series itself against the check values of docs/verification.md (mid-channel)."""
     for t, ref in CHECKS[:-1] + [(50.0, 2.5e-5)]:
         got = series(L / 2, t)
         assert abs(got / ref - 1.0) < 2e-4, f"series u(L/2, {t}) = {got:.5e}, README {ref:.4e}"
