@@ -4,7 +4,9 @@ Predictor, with the rates at t^n: r, u, rho to t^{n+1/2} by dt/2.
 Corrector, with the rates at t^{n+1/2}: u^{n+1} = u^n + dt F^{n+1/2},
 r^{n+1} = r^n + dt (u^n + u^{n+1}) / 2, rho^{n+1} = rho^n (2 - eps) / (2 + eps),
 eps = -(D^{n+1/2} / rho^{n+1/2}) dt. Boundary particles integrate only their density (clamped at
-rho0 from below); bodies follow their prescribed motion.
+rho0 from below); bodies follow their prescribed motion. With mDBC the boundary densities are
+set from their ghost nodes before each evaluation (`mdbc`); with shifting the fluid particles are
+shifted after the corrector, by the gradient of its evaluation (`shifting`).
 Time step (Monaghan & Kos 1999, as SPHysics): dt = CFL min(dt_f, dt_cv), dt_f = min_i sqrt(h / |a_i|),
 dt_cv = h / (max_i c_i + max_ij |h u_ij . r_ij / (r^2 + eta^2)|), the smaller of the limits of
 the predictor's evaluation and the previous corrector's; also dt <= 0.125 h^2 / nu (viscous

@@ -69,6 +69,14 @@ def run_case(case, out_path, threads=None, progress=None, stream=None, resume=Fa
     Raises RunFailure (a blow-up check fired; last good checkpoint kept, a diagnostic snapshot
     written) or RunInterrupted (signal or wall-time limit; checkpoint written).
     """
+    with SignalWatch() as signals:  # from the start: a signal during set-up stops at t = 0
+        return _run(case, out_path, signals, threads, progress, stream, resume, checkpoint_minutes,
+                    checkpoint_steps, max_wall_time_s)
+
+
+def _run(case, out_path, signals, threads, progress, stream, resume, checkpoint_minutes,
+         checkpoint_steps, max_wall_time_s):
+    """run_case with `signals` watched."""
     threads = set_threads(threads)
     stream = sys.stderr if stream is None else stream
     every_min = case.checkpoint.every_minutes if checkpoint_minutes is None else checkpoint_minutes
@@ -91,11 +99,10 @@ def run_case(case, out_path, threads=None, progress=None, stream=None, resume=Fa
                      f"step {sim.step})\n")
     work.drop_snapshots_from(snapshots.k)
     bar = Progress(case.name, case.time.end, sim.n, stream=stream, interactive=progress)
-    with SignalWatch() as signals:
-        checkpointer = Checkpointer(work.checkpoints, recorder, schedule, every_min, every_steps,
-                                    stream)
-        time_loop(sim, case.time.end, [probes, snapshots, signals, clock, checkpointer,
-                                       BlowUpGuard(Guard(sim), work), ProgressReport(bar)])
+    checkpointer = Checkpointer(work.checkpoints, recorder, schedule, every_min, every_steps,
+                                stream)
+    time_loop(sim, case.time.end, [probes, snapshots, signals, clock, checkpointer,
+                                   BlowUpGuard(Guard(sim), work), ProgressReport(bar)])
     wall = clock.total()
     meta = {"case_yaml": case.source_text, "case_sha256": case_sha256(case),
             "n_fluid": sim.counts["fluid"], "n_wall": sim.counts["wall"],

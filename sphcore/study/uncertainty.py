@@ -94,9 +94,13 @@ def bootstrap_ci(series, statistic, block: int | None = None, n_boot: int = 1000
 
 
 # ---------------------------------------------------------------- the transom wake statistics
+STATISTICS = ("max_rms", "wave_slope", "wavelength_m")   # as named in the metrics table
+
+
 def transom_statistics(z, xi, still_z: float, draft: float, dx: float, analysis: dict) -> tuple:
-    """(max RMS, wave slope) of window samples z (nt, nx) of the gauge, as sphcore.study.metrics:
-    RMS(xi) over the rows given (Eq. 17), its maximum; S = H_w / lambda of the mean profile."""
+    """(max RMS, wave slope, wavelength) of window samples z (nt, nx) of the gauge, as
+    sphcore.study.metrics: RMS(xi) over the rows given (Eq. 17), its maximum; S = H_w / lambda and
+    lambda of the mean profile."""
     from sphcore.study import metrics
 
     z = np.asarray(z, dtype=float)
@@ -108,7 +112,7 @@ def transom_statistics(z, xi, still_z: float, draft: float, dx: float, analysis:
     smoothing = analysis["smoothing_columns"]
     crest = metrics.first_crest(xi, zeta, hyst, smoothing)
     lam, _ = metrics.wavelength(xi, zeta, hyst, smoothing)
-    return peak, metrics.wave_slope(crest["wave_height"], lam)
+    return peak, metrics.wave_slope(crest["wave_height"], lam), lam
 
 
 def window_matrix(timeseries):
@@ -122,7 +126,7 @@ def window_matrix(timeseries):
 
 def case_uncertainty(timeseries, plan, analysis: dict, n_boot: int = 1000, seed: int = 0,
                      block: int | None = None, level: float = 0.95) -> dict:
-    """Bootstrap intervals of a transom case's max RMS and wave slope.
+    """Bootstrap intervals of a transom case's max RMS, wave slope and wavelength.
 
     ``timeseries`` the case's timeseries table (DataFrame or CSV path), ``plan`` its
     transom.CasePlan, ``analysis`` the study config's analysis section. One set of resamples
@@ -137,7 +141,7 @@ def case_uncertainty(timeseries, plan, analysis: dict, n_boot: int = 1000, seed:
     args = (xi, plan.still_water_z_m, plan.draft_m, plan.dx_m, analysis)
     b = block_length(z) if block is None else int(block)
     both = {}
-    for k, name in enumerate(("max_rms", "wave_slope")):
+    for k, name in enumerate(STATISTICS):
         res = bootstrap_ci(z, lambda s, k=k: transom_statistics(s, *args)[k], b, n_boot, seed,
                            level)
         both.update({f"{name}": res["estimate"], f"{name}_low": res["low"],

@@ -353,7 +353,7 @@ def test_velocity_and_initial_are_read():
 # ---------------------------------------------------------------- the schema
 
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 CASE_FILES = sorted([*EXAMPLES.glob("*.yaml"), *(ROOT / "config/verification").glob("*.yaml")])
 
 

@@ -95,7 +95,11 @@ def test_sigterm_writes_checkpoint_and_resume_matches(reference, tmp_path):
     out = tmp_path / "term.h5"
     proc = subprocess.Popen(CMD + [str(case), "-o", str(out), "--threads", "2"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)
+    work = Path(str(out) + ".work")
+    deadline = time.monotonic() + 120.0
+    while not work.exists() and time.monotonic() < deadline:   # the signal is watched from here on
+        time.sleep(0.05)
+    time.sleep(1.0)                                              # and the run is under way
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 128 + signal.SIGTERM, err

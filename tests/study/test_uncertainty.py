@@ -58,8 +58,11 @@ def test_transom_statistics_of_a_synthetic_wake():
     noise = np.stack([ar1(nt, 0.5, rng) for _ in xi], axis=1) * s / math.sqrt(1 / (1 - 0.25))
     z = still - T * np.cos(2 * np.pi * xi / lam)[None, :] + noise
     analysis = {"crossing_hysteresis_over_dx": 0.5, "smoothing_columns": 3}
-    peak, slope = U.transom_statistics(z, xi, still, T, dx, analysis)
+    peak, slope, measured = U.transom_statistics(z, xi, still, T, dx, analysis)
     assert slope == pytest.approx(2 * T / lam, rel=0.1)
+    from sphcore.study import metrics
+    zeta = z.mean(axis=0) - still                      # the wavelength of the mean profile, as metrics
+    assert measured == metrics.wavelength(xi, zeta, 0.5 * dx, 3)[0] and measured > 0.8 * lam
     res = U.bootstrap_ci(z, lambda a: U.transom_statistics(a, xi, still, T, dx, analysis)[0], n_boot=200)
     assert res["low"] <= peak <= res["high"] and res["std"] > 0
     assert 0.1 < peak < 0.3  # s/T = 0.1; the max over columns is above the typical column

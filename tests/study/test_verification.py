@@ -156,8 +156,9 @@ def test_verification_target_dry_run(tmp_path):
     res = subprocess.run([exe, "-n", "-s", str(tmp_path / "Snakefile"), "-d", str(tmp_path),
                           "--cores", "2", "verification"], capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr[-3000:]
-    for rule in ("verify_simulate", "verify_taylor_green_run", "verify_convergence", "verify_ablation",
-                 "verification"):
+    for rule in ("verify_scheme_case", "verify_simulate", "verify_taylor_green_series",
+                 "verify_floating_box", "verify_transom_gap", "verify_convergence",
+                 "verify_ablation", "verification"):
         assert rule in res.stdout, rule
 
 

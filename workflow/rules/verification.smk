@@ -13,18 +13,37 @@ _VBASE = _vyaml.safe_load((Path(workflow.basedir) / VCONFIG["base_study_config"]
 VTRANSOM = _verification.verification_transom_cases(VCONFIG, _VBASE)
 VDAM = [f"dam_break_dx{r}" for r in VCONFIG["dam_break"]["resolutions"]]
 VSTATIC = ["still_water", "poiseuille", "couette", "lobovsky_h300", "standing_wave_inviscid",
-           "standing_wave_viscous"] + VDAM
+           "standing_wave_viscous", "taylor_green", "floating_box"] + VDAM
+VSCHEMES = VCONFIG["schemes"]
 VR = "results/verification"
+VS = f"{VR}/{{scheme}}"          # the runs, rows, series and figures of one scheme
 VCAT = "Verification"
 VCONV_CASES = _verification.convergence_case_names(VCONFIG, _VBASE)
 _VAB = VCONFIG["transom"]["ablation"]
 VABL_CASES = [f"FrT{fr:.2f}_{v}" for fr in _VAB["froude_t"] for v in _VAB["variants"]]
 
 
-def _vfigure(name, caption):
-    return {"figure_png": report(f"{VR}/figures/{name}.png", caption=f"../report/{caption}",
+def _vfigure(name, caption, root=VS):
+    return {"figure_png": report(f"{root}/figures/{name}.png", caption=f"../report/{caption}",
                                  category=VCAT),
-            "figure_pdf": f"{VR}/figures/{name}.pdf"}
+            "figure_pdf": f"{root}/figures/{name}.pdf"}
+
+
+wildcard_constraints:
+    scheme="|".join(VSCHEMES),
+
+
+# a verification case with one scheme: the file itself for the paper's, else the file without the
+# sections the scheme's preset decides (sphcore.study.verification.schemes)
+rule verify_scheme_case:
+    input:
+        case="config/verification/{vcase}.yaml",
+    output:
+        case=f"{VS}/cases/{{vcase}}.yaml",
+    wildcard_constraints:
+        vcase="|".join(re.escape(n) for n in VSTATIC),
+    script:
+        "../scripts/verify_scheme_case.py"
 
 
 rule verify_transom_case:
@@ -41,15 +60,15 @@ rule verify_transom_case:
 
 rule verify_simulate:
     input:
-        case="config/verification/{vcase}.yaml",
+        case=f"{VS}/cases/{{vcase}}.yaml",
     output:
-        run=f"{VR}/runs/{{vcase}}.h5",
+        run=f"{VS}/runs/{{vcase}}.h5",
     wildcard_constraints:
         vcase="|".join(re.escape(n) for n in VSTATIC),
     log:
-        f"{VR}/logs/{{vcase}}.log",
+        f"{VS}/logs/{{vcase}}.log",
     benchmark:
-        f"{VR}/benchmarks/{{vcase}}.tsv"
+        f"{VS}/benchmarks/{{vcase}}.tsv"
     threads: VCONFIG["threads"]
     resources:
         mem_mb=2000,
@@ -85,31 +104,11 @@ rule verify_simulate_transom:
         "../scripts/verify_run_transom.py"
 
 
-rule verify_taylor_green_run:
-    input:
-        case="config/verification/taylor_green.yaml",
-    output:
-        run=f"{VR}/runs/taylor_green.h5",
-    log:
-        f"{VR}/logs/taylor_green.log",
-    benchmark:
-        f"{VR}/benchmarks/taylor_green.tsv"
-    threads: VCONFIG["threads"]
-    resources:
-        mem_mb=2000,
-        runtime=30,
-    params:
-        solver=SOLVER,
-    shell:
-        "{params.solver} run {input.case} -o {output.run} --threads {threads} --progress log"
-        " > {log} 2>&1"
-
-
 rule verify_taylor_green_series:
     input:
-        run=f"{VR}/runs/taylor_green.h5",
+        run=f"{VS}/runs/taylor_green.h5",
     output:
-        series=f"{VR}/series/taylor_green.csv",
+        series=f"{VS}/series/taylor_green.csv",
     script:
         "../scripts/verify_taylor_green.py"
 
@@ -132,9 +131,9 @@ rule verify_transom_metrics:
 
 rule verify_still_water:
     input:
-        run=f"{VR}/runs/still_water.h5",
+        run=f"{VS}/runs/still_water.h5",
     output:
-        rows=f"{VR}/rows/still_water.csv",
+        rows=f"{VS}/rows/still_water.csv",
         **_vfigure("still_water", "verification_still_water.rst"),
     params:
         family="still_water",
@@ -145,10 +144,10 @@ rule verify_still_water:
 
 rule verify_channels:
     input:
-        poiseuille=f"{VR}/runs/poiseuille.h5",
-        couette=f"{VR}/runs/couette.h5",
+        poiseuille=f"{VS}/runs/poiseuille.h5",
+        couette=f"{VS}/runs/couette.h5",
     output:
-        rows=f"{VR}/rows/channels.csv",
+        rows=f"{VS}/rows/channels.csv",
         **_vfigure("poiseuille_couette", "verification_channels.rst"),
     params:
         family="channels",
@@ -159,9 +158,9 @@ rule verify_channels:
 
 rule verify_taylor_green:
     input:
-        series=f"{VR}/series/taylor_green.csv",
+        series=f"{VS}/series/taylor_green.csv",
     output:
-        rows=f"{VR}/rows/taylor_green.csv",
+        rows=f"{VS}/rows/taylor_green.csv",
         **_vfigure("taylor_green", "verification_taylor_green.rst"),
     params:
         family="taylor_green",
@@ -172,10 +171,10 @@ rule verify_taylor_green:
 
 rule verify_dam_break:
     input:
-        runs=expand(f"{VR}/runs/{{c}}.h5", c=VDAM),
+        runs=expand(f"{VS}/runs/{{c}}.h5", c=VDAM, allow_missing=True),
     output:
-        rows=f"{VR}/rows/dam_break.csv",
-        series=f"{VR}/series/dam_break.csv",
+        rows=f"{VS}/rows/dam_break.csv",
+        series=f"{VS}/series/dam_break.csv",
         **_vfigure("dam_break", "verification_dam_break.rst"),
     params:
         family="dam_break",
@@ -186,10 +185,10 @@ rule verify_dam_break:
 
 rule verify_lobovsky:
     input:
-        run=f"{VR}/runs/lobovsky_h300.h5",
+        run=f"{VS}/runs/lobovsky_h300.h5",
     output:
-        rows=f"{VR}/rows/lobovsky.csv",
-        series=f"{VR}/series/lobovsky.csv",
+        rows=f"{VS}/rows/lobovsky.csv",
+        series=f"{VS}/series/lobovsky.csv",
         **_vfigure("lobovsky_h300", "verification_lobovsky.rst"),
     params:
         family="lobovsky",
@@ -200,13 +199,38 @@ rule verify_lobovsky:
 
 rule verify_standing_wave:
     input:
-        inviscid=f"{VR}/runs/standing_wave_inviscid.h5",
-        viscous=f"{VR}/runs/standing_wave_viscous.h5",
+        inviscid=f"{VS}/runs/standing_wave_inviscid.h5",
+        viscous=f"{VS}/runs/standing_wave_viscous.h5",
     output:
-        rows=f"{VR}/rows/standing_wave.csv",
+        rows=f"{VS}/rows/standing_wave.csv",
         **_vfigure("standing_wave", "verification_standing_wave.rst"),
     params:
         family="standing_wave",
+        vconfig=VCONFIG,
+    script:
+        "../scripts/verify_compare.py"
+
+
+rule verify_floating_box:
+    input:
+        run=f"{VS}/runs/floating_box.h5",
+    output:
+        rows=f"{VS}/rows/floating_box.csv",
+        **_vfigure("floating_box", "verification_floating_box.rst"),
+    params:
+        family="floating_box",
+        vconfig=VCONFIG,
+    script:
+        "../scripts/verify_compare.py"
+
+
+rule verify_transom_gap:
+    input:
+        metrics=lambda wc: [f"{VR}/transom/{_verification.gap_case_name(VCONFIG, wc.scheme)}.csv"],
+    output:
+        rows=f"{VS}/rows/transom_gap.csv",
+    params:
+        family="transom_gap",
         vconfig=VCONFIG,
     script:
         "../scripts/verify_compare.py"
@@ -217,7 +241,7 @@ rule verify_transom_linear:
         metrics=expand(f"{VR}/transom/{{c}}.csv",
                        c=_verification.linear_theory_case_names(VCONFIG, _VBASE)),
     output:
-        rows=f"{VR}/rows/transom_linear.csv",
+        rows=f"{VR}/paper/rows/transom_linear.csv",
     params:
         family="transom_linear",
         vconfig=VCONFIG,
@@ -227,7 +251,7 @@ rule verify_transom_linear:
 
 rule verify_convergence:
     input:
-        dam_break=f"{VR}/series/dam_break.csv",
+        dam_break=f"{VR}/paper/series/dam_break.csv",
         transom=expand(f"{VR}/transom/{{c}}.csv", c=VCONV_CASES),
     output:
         table=report(f"{VR}/convergence.csv", caption="../report/verification_convergence.rst",
@@ -250,7 +274,7 @@ rule verify_ablation:
     output:
         table=report(f"{VR}/ablation.csv", caption="../report/verification_ablation.rst",
                      category=VCAT),
-        **_vfigure("ablation", "verification_ablation.rst"),
+        **_vfigure("ablation", "verification_ablation.rst", root=VR),
     params:
         vconfig=VCONFIG,
     script:
@@ -259,8 +283,10 @@ rule verify_ablation:
 
 rule verification:
     input:
-        rows=expand(f"{VR}/rows/{{f}}.csv", f=["still_water", "channels", "taylor_green", "dam_break",
-                                              "lobovsky", "standing_wave", "transom_linear"]),
+        rows=expand(f"{VS}/rows/{{f}}.csv", scheme=VSCHEMES,
+                    f=["still_water", "channels", "taylor_green", "dam_break", "lobovsky",
+                       "standing_wave", "floating_box", "transom_gap"])
+        + [f"{VR}/paper/rows/transom_linear.csv"],
         convergence=f"{VR}/convergence.csv",
         ablation=f"{VR}/ablation.csv",
     output:

@@ -26,8 +26,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
-from sphcore.study.verification import (channels, dam_break, lobovsky, standing_wave, still_water,
-                                        table, taylor_green, transom_cases)
+from sphcore.study.verification import (channels, dam_break, floating_box, lobovsky, schemes,
+                                        standing_wave, still_water, table, taylor_green,
+                                        transom_cases, transom_gap)
 from sphcore.study.verification.channels import (channel_figure, channel_rows, couette_series,
                                                  poiseuille_series)
 from sphcore.study.verification.dam_break import (dam_break_figure, dam_break_front_at,
@@ -47,7 +48,8 @@ from sphcore.study.verification.taylor_green import (decay_rate, taylor_green_se
 from sphcore.study.verification.transom_cases import (ablation_figure, ablation_outputs,
                                                       ablation_table, convergence_case_names,
                                                       convergence_ladder, convergence_outputs,
-                                                      linear_theory_case_names, transom_case_row,
+                                                      gap_case_name, linear_theory_case_names,
+                                                      transom_case_row,
                                                       transom_linear_rows, transom_spec,
                                                       transom_status_row,
                                                       verification_transom_cases)
@@ -72,6 +74,8 @@ FAMILIES: dict[str, Family] = {f.name: f for f in (
     Family("lobovsky", lobovsky, lobovsky.compare),
     Family("standing_wave", standing_wave, standing_wave.compare),
     Family("transom_linear", transom_cases, transom_cases.compare),
+    Family("floating_box", floating_box, floating_box.compare),
+    Family("transom_gap", transom_gap, transom_gap.compare),
 )}
 
 
@@ -91,13 +95,14 @@ def run_comparison(family: str, inputs: dict, outputs: dict, vconfig: dict) -> l
 
 __all__ = [
     "FAMILIES", "Family", "G", "ROOT", "run_comparison",
-    "channels", "dam_break", "lobovsky", "standing_wave", "still_water", "table", "taylor_green",
+    "channels", "dam_break", "floating_box", "lobovsky", "schemes", "standing_wave", "still_water",
+    "table", "taylor_green", "transom_gap",
     "transom_cases",
     "ablation_figure", "ablation_outputs", "ablation_table", "channel_figure", "channel_rows",
     "collect_table", "convergence_case_names", "convergence_ladder", "convergence_outputs",
     "couette_series", "dam_break_figure", "dam_break_front_at", "dam_break_rows",
     "dam_break_series", "damped_cosine_fit", "decay_rate", "first_above", "front_slope",
-    "front_time_shift", "linear_theory_case_names", "lobovsky_figure", "lobovsky_rows",
+    "front_time_shift", "gap_case_name", "linear_theory_case_names", "lobovsky_figure", "lobovsky_rows",
     "lobovsky_series", "poiseuille_series", "read_reference", "read_run", "row",
     "standing_wave_decay", "standing_wave_figure", "standing_wave_omega",
     "standing_wave_rows", "standing_wave_signal", "still_water_figure", "still_water_rows",

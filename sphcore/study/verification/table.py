@@ -19,6 +19,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from sphcore.study.verification.schemes import scheme_of
+
 G = 9.81
 ROOT = Path(__file__).resolve().parents[3]
 
@@ -66,7 +68,8 @@ def table_markdown(table) -> str:
         if isinstance(v, float):
             return "" if math.isnan(v) else f"{v:.4g}"
         return str(v)
-    cols = ["case", "quantity", "measured", "reference", "error", "tolerance", "criterion", "pass"]
+    cols = [c for c in ("scheme", "case", "quantity", "measured", "reference", "error",
+                        "tolerance", "criterion", "pass") if c in table.columns]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in table.iterrows():
         lines.append("| " + " | ".join(fmt(r[c]) for c in cols) + " |")
@@ -105,10 +108,13 @@ def _fig(outputs, key):
 
 def collect_table(row_files, out_csv, out_md, out_html):
     """All comparison rows -> the verification table (CSV, markdown, HTML for the report)."""
-    table = pd.concat([pd.read_csv(p) for p in row_files], ignore_index=True)
+    table = pd.concat([pd.read_csv(p).assign(scheme=scheme_of(p)) for p in row_files],
+                      ignore_index=True)
+    table = table[["scheme", *[c for c in table.columns if c != "scheme"]]]
     table.to_csv(out_csv, index=False)
-    counts = table["pass"].value_counts().to_dict()
-    summary = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
+    summary = "; ".join(
+        f"{scheme}: " + ", ".join(f"{k} {v}" for k, v in sorted(g["pass"].value_counts().items()))
+        for scheme, g in table.groupby("scheme", sort=False))
     Path(out_md).write_text(f"Verification: {summary}\n\n" + table_markdown(table))
     colour = {"PASS": "#d9f2d9", "FAIL": "#f8d0d0", "INFO": "#eeeeee"}
     styled = table.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")

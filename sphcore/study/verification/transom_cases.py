@@ -59,7 +59,16 @@ def verification_transom_cases(vconfig: dict, base_config: dict) -> dict:
     for fr in ab["froude_t"]:
         for variant, physics in ab["variants"].items():
             cases[f"FrT{fr:.2f}_{variant}"] = transom_spec(base_config, fr, None, physics)
+    gap = tr["gap"]
+    for scheme in vconfig["schemes"]:
+        cases[gap_case_name(vconfig, scheme)] = transom_spec(base_config, gap["froude_t"],
+                                                             gap["draft_over_dx"], {"scheme": scheme})
     return cases
+
+
+def gap_case_name(vconfig: dict, scheme: str) -> str:
+    """The towed transom of the boundary-gap check (section transom.gap) with one scheme."""
+    return f"FrT{vconfig['transom']['gap']['froude_t']:.2f}_gap_{scheme}"
 
 
 def transom_case_row(run_path, plan, analysis, out_dir, name, n_boot=1000, seed=0, level=0.95):
@@ -77,7 +86,7 @@ def transom_case_row(run_path, plan, analysis, out_dir, name, n_boot=1000, seed=
                              json.loads(paths["run"].read_text()), analysis)
     u = uncertainty.case_uncertainty(pd.read_csv(paths["timeseries"]), plan, analysis, n_boot, seed,
                                      level=level)
-    u = {k: v for k, v in u.items() if k not in ("case", "max_rms", "wave_slope")}
+    u = {k: v for k, v in u.items() if k not in ("case", *uncertainty.STATISTICS)}
     return {**m, **u, "case": name, "wavelength_finite_depth_m": plan.wavelength_m}
 
 
@@ -118,9 +127,9 @@ def transom_linear_rows(metrics_rows, spec) -> list:
 
 
 def ablation_table(rows: list, froudes, variants) -> pd.DataFrame:
-    """Max RMS and wave slope of each variant with bootstrap intervals and the change from the
-    full model, in units of the full model's bootstrap standard error (|change| > 2 se: the term
-    changes the result beyond the window's sampling noise)."""
+    """Max RMS, wave slope and wavelength of each variant with bootstrap intervals and the change
+    from the full model, in units of the combined bootstrap standard error (|change| > 2 se: the
+    variant changes the result beyond the window's sampling noise)."""
     df = pd.DataFrame(rows).set_index("case")
     out = []
     for fr in froudes:
@@ -129,7 +138,7 @@ def ablation_table(rows: list, froudes, variants) -> pd.DataFrame:
             r = df.loc[f"FrT{fr:.2f}_{v}"]
             rec = {"Fr_T": fr, "variant": v, "status": r.get("status", "ok"),
                    "reason": r.get("reason", "") if isinstance(r.get("reason", ""), str) else ""}
-            for q in ("max_rms", "wave_slope"):
+            for q in ("max_rms", "wave_slope", "wavelength_m"):
                 se = math.hypot(full[f"{q}_std"], r[f"{q}_std"])
                 rec.update({q: r[q], f"{q}_low": r[f"{q}_low"], f"{q}_high": r[f"{q}_high"],
                             f"{q}_change_pct": 100 * (r[q] / full[q] - 1) if full[q] else math.nan,
@@ -204,3 +213,4 @@ def compare(inputs: dict, outputs: dict, vconfig: dict, refs: dict) -> list:
     """Linear-theory rows of the transom runs' metrics (inputs["metrics"], one CSV per run)."""
     metrics_rows = [pd.read_csv(p).iloc[0].to_dict() for p in inputs["metrics"]]
     return transom_linear_rows(metrics_rows, vconfig["transom"])
+

@@ -127,7 +127,7 @@ def test_taylor_green_run_decays(tmp_path):
 def test_verification_taylor_green_case_matches_its_spec():
     import yaml
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[3]
     case = load_case(root / "config/verification/taylor_green.yaml")
     spec = yaml.safe_load((root / "config/verification.yaml").read_text())["taylor_green"]
     assert case.initial.field == "taylor_green"

@@ -1,0 +1,32 @@
+"""The verification suite runs every case with each scheme (sphcore.registry.SCHEME): the paper's
+case file as written, and for another scheme the same file with the sections its preset decides
+taken out, so that the preset (not the paper's explicit choices) applies."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from sphcore.registry import SCHEME, SCHEME_PRESETS
+
+
+def case_text_for_scheme(text: str, scheme: str) -> str:
+    """The case YAML `text` run with `scheme`: unchanged for the paper's scheme."""
+    if scheme not in SCHEME.names:
+        raise ValueError(f"unknown scheme {scheme!r}; use one of {', '.join(SCHEME.names)}")
+    if scheme == SCHEME.default:
+        return text
+    data = yaml.safe_load(text)
+    for section in SCHEME_PRESETS[scheme]:
+        data.pop(section, None)
+    data["scheme"] = scheme
+    data["name"] = f"{data['name']}-{scheme}"
+    return f"# {scheme} scheme of a verification case (sphcore.study.verification.schemes)\n" + \
+        yaml.safe_dump(data, sort_keys=False)
+
+
+def scheme_of(path) -> str:
+    """The scheme folder a verification file lies in (results/verification/<scheme>/...)."""
+    parts = Path(path).parts
+    return next((p for p in reversed(parts) if p in SCHEME.names), SCHEME.default)

@@ -1,0 +1,76 @@
+"""The verification suite's schemes and the families added with them (synthetic inputs)."""
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from sphcore.case import parse_case
+from sphcore.study.verification import floating_box, schemes, transom_cases, transom_gap
+from sphcore.study.verification.table import G, collect_table, write_rows
+
+CASE = """name: c
+dx: 0.05
+density_filter: {model: mls, every: 30}
+boundary: {model: dbc}
+time: {end: 1.0, snapshot_every: 1.0, probe_every: 1.0}
+fluid: [{box: [[0.0, 0.0], [1.0, 0.5]]}]
+walls: [{tank: {box: [[0.0, 0.0], [1.0, 1.0]]}}]
+"""
+
+
+def test_case_for_scheme():
+    assert schemes.case_text_for_scheme(CASE, "paper") == CASE          # the paper's: untouched
+    modern = parse_case(schemes.case_text_for_scheme(CASE, "modern"))
+    assert (modern.scheme, modern.boundary.model, modern.density_filter.model,
+            modern.shifting.model, modern.name) == ("modern", "mdbc", "none", "fickian", "c-modern")
+    with pytest.raises(ValueError, match="unknown scheme"):
+        schemes.case_text_for_scheme(CASE, "fancy")
+    assert schemes.scheme_of("results/verification/modern/rows/x.csv") == "modern"
+    assert schemes.scheme_of("results/verification/rows/x.csv") == "paper"
+
+
+def test_table_has_a_scheme_column(tmp_path):
+    for scheme in ("paper", "modern"):
+        (tmp_path / scheme).mkdir()
+        write_rows([{"case": "a", "quantity": "q", "measured": 1.0, "reference": 1.0, "error": 0.0,
+                     "tolerance": 0.1, "criterion": "rel", "unit": "", "pass": "PASS", "note": ""}],
+                   tmp_path / scheme / "rows.csv")
+    table = collect_table([tmp_path / "paper/rows.csv", tmp_path / "modern/rows.csv"],
+                          tmp_path / "t.csv", tmp_path / "t.md", tmp_path / "t.html")
+    assert list(table["scheme"]) == ["paper", "modern"] and table.columns[0] == "scheme"
+    assert (tmp_path / "t.md").read_text().startswith("Verification: paper: PASS 1; modern: PASS 1")
+
+
+SPEC = {"draft_m": 0.1, "length_m": 1.0, "dx_m": 0.02, "still_water_z_m": 0.6,
+        "window_start_s": 1.0, "tolerances": {"buoyancy_rel": 0.01, "level_over_dx": 0.25}}
+
+
+def test_floating_box_rows():
+    t = np.linspace(0.0, 2.0, 101)
+    buoyancy = 1000.0 * G * 0.1 * 1.0
+    run = {"probes": {"lift": {"t": t, "fz": buoyancy * (1.0 + 0.005 + 0.3 * (t < 1.0))},
+                      "level": {"t": t, "z_surface": np.full((t.size, 4), 0.6 + 0.3 * 0.02)}}}
+    force, level = floating_box.floating_box_rows(run, SPEC)
+    assert force["pass"] == "PASS" and force["error"] == pytest.approx(0.005)   # transient skipped
+    assert level["pass"] == "FAIL" and level["measured"] == pytest.approx(0.3)
+
+
+def test_transom_gap_rows():
+    m = {"case": "FrT2.50_gap_modern", "transom_surface_above_edge_m": -0.004, "dx_m": 0.0125,
+         "T_over_dx": 4.0, "transom": "dry"}
+    (r,) = transom_gap.transom_gap_rows([m], {"tolerances": {"gap_over_dx": 0.5}})
+    assert r["pass"] == "PASS" and r["measured"] == pytest.approx(-0.32)
+    (r,) = transom_gap.transom_gap_rows([{**m, "transom_surface_above_edge_m": -0.01}],
+                                          {"tolerances": {"gap_over_dx": 0.5}})
+    assert r["pass"] == "FAIL" and math.isclose(r["measured"], -0.8)
+
+
+def test_every_scheme_has_a_gap_case():
+    vconfig = yaml.safe_load(open("config/verification.yaml"))
+    base = yaml.safe_load(open(vconfig["base_study_config"]))
+    cases = transom_cases.verification_transom_cases(vconfig, base)
+    for scheme in vconfig["schemes"]:
+        spec = cases[transom_cases.gap_case_name(vconfig, scheme)]
+        assert spec["physics"]["scheme"] == scheme and spec["draft_over_dx"] == 4.0
