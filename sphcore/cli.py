@@ -1,4 +1,4 @@
-"""Command line: `sphcore run | check | info | bench`.
+"""Command line: `sphcore run | check | info | view | bench`.
 
 Bad input (a case, a result file, a flag, a foreign checkpoint) gives one line on stderr and exit
 code 2, before any computation; a failed run gives its one-line diagnosis and exit code 1; a run
@@ -64,6 +64,12 @@ def build_parser():
     c.add_argument("case")
     i = sub.add_parser("info", help="summarise a result file")
     i.add_argument("result")
+    v = sub.add_parser("view", help="open a result's particles in ParaView (standard view)")
+    v.add_argument("result", help="XDMF sidecar (OUT.xdmf) or result file (OUT.h5)")
+    v.add_argument("--screenshot", metavar="PNG", default=None,
+                   help="save the view to this PNG without a window (pvpython) and exit")
+    v.add_argument("--time", type=_non_negative, default=None,
+                   help="snapshot time for --screenshot (default: the last snapshot)")
     b = sub.add_parser("bench", help="dam-break benchmark at about 25k, 100k and 400k particles")
     b.add_argument("--json", action="store_true", help="one JSON object per line")
     b.add_argument("--sizes", type=lambda s: [int(v) for v in s.split(",")], default=None,
@@ -116,6 +122,14 @@ def cmd_info(args):
                           for k in f["probes"]))
 
 
+def cmd_view(args):
+    from .view import ViewError, view
+    try:
+        view(args.result, screenshot=args.screenshot, time=args.time)
+    except ViewError as err:
+        raise CliError(str(err)) from None
+
+
 def cmd_bench(args):
     from .bench import run_bench
     for row in run_bench(sizes=args.sizes, steps=args.steps, threads=args.threads):
@@ -128,7 +142,8 @@ def cmd_bench(args):
                   f"{row['bytes_per_particle']:.0f} B/particle", flush=True)
 
 
-COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "bench": cmd_bench}
+COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "view": cmd_view,
+            "bench": cmd_bench}
 
 
 def main(argv=None):
@@ -136,6 +151,7 @@ def main(argv=None):
     from .checkpoint import CheckpointError
     from .io import ResultError
     from .run import RunFailure, RunInterrupted
+    from .view import ViewFailed
     try:
         args = build_parser().parse_args(argv)
         COMMANDS[args.command](args)
@@ -144,6 +160,9 @@ def main(argv=None):
         return 2
     except RunFailure as err:
         print(f"sphcore: run failed: {err}", file=sys.stderr)
+        return 1
+    except ViewFailed as err:
+        print(f"sphcore: view failed: {err}", file=sys.stderr)
         return 1
     except RunInterrupted as err:
         print(f"sphcore: stopped: {err}", file=sys.stderr)
