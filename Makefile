@@ -52,7 +52,8 @@ test-readers: $(BIN)/sphcore
 	    "ParaView (pvpython), Chromium, chromedriver and Xvfb yourself" >&2; exit 1; }; \
 	  echo "test-readers: apt-get install $(READERS_APT)"; \
 	  $$SUDO apt-get update -qq && $$SUDO env DEBIAN_FRONTEND=noninteractive \
-	    apt-get install -y -qq --no-install-recommends $(READERS_APT) >/dev/null || exit 1; \
+	    apt-get install -y -qq -o DPkg::Lock::Timeout=600 --no-install-recommends \
+	    $(READERS_APT) >/dev/null || exit 1; \
 	fi
 	$(BIN)/python -c "import selenium" 2>/dev/null || $(BIN)/pip install --quiet '$(READERS_PIP)'
 	$(BIN)/snakemake --profile workflow/profiles/default --cores $(CORES) \
