@@ -69,7 +69,7 @@ def build_parser():
     v.add_argument("--screenshot", metavar="PNG", default=None,
                    help="save the view to this PNG without a window (pvpython) and exit")
     v.add_argument("--time", type=_non_negative, default=None,
-                   help="snapshot time for --screenshot (default: the last snapshot)")
+                   help="snapshot time (default: the last snapshot)")
     b = sub.add_parser("bench", help="dam-break benchmark at about 25k, 100k and 400k particles")
     b.add_argument("--json", action="store_true", help="one JSON object per line")
     b.add_argument("--sizes", type=lambda s: [int(v) for v in s.split(",")], default=None,

@@ -49,7 +49,7 @@ def command(xdmf, screenshot=None, time=None, which=None, env=None):
         argv = ["paraview", f"--script={SCRIPT}"]
         extra["SPHCORE_VIEW_FILE"] = str(xdmf)
         if time is not None:
-            raise ViewError("--time needs --screenshot (pick the time in ParaView's toolbar)")
+            extra["SPHCORE_VIEW_TIME"] = repr(float(time))
         return argv, extra
     if not which("pvpython"):
         raise ViewError(f"ParaView not found (no `pvpython` on PATH); {INSTALL_HINT}")

@@ -101,7 +101,7 @@ def test_sphcore_view_screenshot_offscreen(tiny_run):
 def test_paraview_gui_runs_the_view_script(tiny_run, tmp_path):
     """What `sphcore view OUT.xdmf` launches, made to save its view and exit (--exit)."""
     from sphcore.view import command
-    argv, extra = command(tiny_run.with_suffix(".xdmf"))
+    argv, extra = command(tiny_run.with_suffix(".xdmf"), time=0.05)
     shot = tmp_path / "gui.png"
     env = {**os.environ, **extra, "SPHCORE_VIEW_SCREENSHOT": str(shot)}
     proc = subprocess.run(argv + ["--exit"], env=env, capture_output=True, text=True,

@@ -45,9 +45,9 @@ def test_paraview_absent(tmp_path, capsys, monkeypatch, flags):
 def test_commands(tmp_path):
     xdmf = tmp_path / "out.xdmf"
     everything = lambda name: f"/usr/bin/{name}"   # noqa: E731
-    argv, extra = V.command(xdmf, which=everything, env={"DISPLAY": ":0"})
+    argv, extra = V.command(xdmf, time=0.25, which=everything, env={"DISPLAY": ":0"})
     assert argv == ["paraview", f"--script={V.SCRIPT}"]
-    assert extra == {"SPHCORE_VIEW_FILE": str(xdmf)}
+    assert extra == {"SPHCORE_VIEW_FILE": str(xdmf), "SPHCORE_VIEW_TIME": "0.25"}
     argv, _ = V.command(xdmf, screenshot="s.png", time=0.5, which=everything, env={"DISPLAY": ":0"})
     assert argv[:3] == ["pvpython", str(V.SCRIPT), str(xdmf)] and argv[-2:] == ["--time", "0.5"]
     argv, _ = V.command(xdmf, screenshot="s.png", which=everything, env={})

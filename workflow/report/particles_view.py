@@ -5,7 +5,8 @@ Runs inside ParaView (it is what `sphcore view` launches):
     pvpython particles_view.py OUT.xdmf [--time T] [--screenshot PNG] [--size W H]
     paraview --script=particles_view.py        (interactive; ParaView passes no arguments to
                                                 the script: the file from $SPHCORE_VIEW_FILE,
-                                                and a PNG to $SPHCORE_VIEW_SCREENSHOT if set)
+                                                the time from $SPHCORE_VIEW_TIME, and a PNG to
+                                                $SPHCORE_VIEW_SCREENSHOT if set)
 Without --time the last snapshot is shown. The sidecar is opened with ParaView's "XDMF Reader":
 ParaView 5.11's Xdmf3 readers cannot read the X_Y geometry of sphcore's sidecar.
 """
@@ -25,7 +26,8 @@ GREY = [0.55, 0.55, 0.55]
 def parse(argv):
     ap = argparse.ArgumentParser(prog="particles_view.py")
     ap.add_argument("xdmf", nargs="?", default=os.environ.get("SPHCORE_VIEW_FILE"))
-    ap.add_argument("--time", type=float, default=None, help="snapshot time (default: last)")
+    ap.add_argument("--time", type=float, default=os.environ.get("SPHCORE_VIEW_TIME"),
+                    help="snapshot time (default: the last snapshot)")
     ap.add_argument("--screenshot", default=None, help="save this PNG and exit")
     ap.add_argument("--size", type=int, nargs=2, default=[1200, 700], metavar=("W", "H"))
     args = ap.parse_args(argv)
