@@ -64,6 +64,22 @@ def command(xdmf, screenshot=None, time=None, which=None, env=None):
     return argv, extra
 
 
+# what Debian's ParaView prints when its X connection fails at window creation: seen now and then
+# on a loaded machine with a live X server, and gone on the next try
+X_CONNECTION_LOST = "bad X server connection"
+PVPYTHON_TRIES = 3
+
+
+def run_pvpython(argv, env=None, timeout=None):
+    """subprocess.run of a pvpython command, tried again (up to PVPYTHON_TRIES) only where
+    ParaView lost its X connection while creating its window."""
+    for _ in range(PVPYTHON_TRIES):
+        proc = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=timeout)
+        if proc.returncode == 0 or X_CONNECTION_LOST not in proc.stdout + proc.stderr:
+            break
+    return proc
+
+
 def _last_message(text):
     """The last line of ParaView's output that is not part of a stack trace."""
     lines = [ln.strip() for ln in text.splitlines()
@@ -83,7 +99,7 @@ def view(path, screenshot=None, time=None):
         if code != 0:
             raise ViewFailed(f"ParaView exited with code {code}")
         return
-    proc = subprocess.run(argv, env=env, capture_output=True, text=True)
+    proc = run_pvpython(argv, env)
     if proc.returncode != 0 or not Path(screenshot).is_file():
         raise ViewFailed(f"pvpython exited with code {proc.returncode} without a screenshot: "
                          + _last_message(proc.stdout + "\n" + proc.stderr))

@@ -15,6 +15,8 @@ import h5py
 import numpy as np
 import yaml
 
+from sphcore.view import run_pvpython
+
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
 OUTPUT = ROOT / "results" / "readers"      # renders and screenshots for a person (git-ignored)
@@ -71,7 +73,7 @@ def paraview_dump(xdmf, dump, render=None, timeout=300):
     cmd = pvpython_command() + [str(HERE / "pv_dump.py"), str(xdmf), str(dump)]
     if render is not None:
         cmd += ["--render", str(render)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    proc = run_pvpython(cmd, timeout=timeout)    # tried again where the X connection dropped
     data = None
     if proc.returncode == 0 and Path(dump).exists():
         with np.load(dump) as z:
