@@ -4,7 +4,16 @@
 # Long runs: checkpoints go to results/runs/{case}.h5.work/ (not an output; removed by the solver
 # after success) every simulate.checkpoint_minutes; `--resume` makes a retry (profiles set
 # `retries`) continue from the newest one, and SIGTERM (SLURM's --signal before the time limit)
-# writes one before the job ends. The log is appended to, so every attempt stays in it.
+# writes one before the job ends. Snakemake deletes the log before each attempt, so it holds
+# the last attempt (which says where it resumed from); under SLURM each attempt's job log stays
+# in .snakemake/slurm_logs/rule_simulate/{case}/ (the solver's exit status is in it).
+# The SLURM profile asks for that SIGTERM SIGTERM_LEAD_MIN minutes before the time limit
+# (--signal=TERM@300): the request is the estimate plus the lead. Without it, a job asking for
+# no more than the lead (the smoke cases' 5 min) got its SIGTERM within a minute of starting,
+# on every attempt, and only jobs shorter than that finished.
+SIGTERM_LEAD_MIN = 5
+
+
 rule simulate:
     input:
         case="results/cases/{case}.yaml",
@@ -19,7 +28,8 @@ rule simulate:
         mem_mb=config["simulate"]["mem_mb"],
         runtime=lambda wc, threads: transom.runtime_minutes(
             CASES[wc.case], config["simulate"]["planning_rate"], threads,
-            config["simulate"]["runtime_safety_factor"], config["simulate"]["min_runtime_min"]),
+            config["simulate"]["runtime_safety_factor"], config["simulate"]["min_runtime_min"])
+        + SIGTERM_LEAD_MIN,
     params:
         solver=SOLVER,
         checkpoint_minutes=config["simulate"].get("checkpoint_minutes", 20),
