@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 CORES ?= 2
 CONFIG ?= config/config.yaml
 
-.PHONY: study report verification test test-all bench clean-results
+.PHONY: study report verification test test-all test-slurm bench clean-results
 
 $(BIN)/sphcore: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -31,6 +31,11 @@ test: $(BIN)/sphcore
 
 test-all: $(BIN)/sphcore
 	$(BIN)/pytest -q
+
+# the smoke study on a one-node SLURM cluster started here (root; installs slurm and munge
+# from Debian if missing), compared bitwise with a local run; tests/slurm/run.sh
+test-slurm: $(BIN)/sphcore
+	tests/slurm/run.sh
 
 bench: $(BIN)/sphcore
 	$(BIN)/sphcore bench
