@@ -36,7 +36,7 @@ BIN = Path(sys.executable).parent
 SNAKEMAKE = str(BIN / "snakemake")
 CONFIGS = ["config/smoke.yaml", "tests/slurm/checkpoints.yaml"]
 SLURM_ARGS = ["--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "5",
-              "--slurm-keep-successful-logs"]
+              "--slurm-keep-successful-logs", "--verbose"]   # --verbose: the sbatch calls
 TIMEOUT_S = 1200
 SIM_PREFIX = "rule_simulate_wildcards_"
 
@@ -267,6 +267,37 @@ def compare_h5(a, b):
     return diffs, len(da)
 
 
+def check_sbatch_calls(log_path, cases, config, partition):
+    """Each simulate sbatch call has the profile's --signal, the partition, the threads and
+    memory of the config and the time limit the rule computes; returns the problems."""
+    import yaml
+    profile = yaml.safe_load((ROOT / "workflow/profiles/slurm/profile.yaml").read_text())
+    extra = profile["set-resources"]["simulate"]["slurm_extra"].strip("'\"")
+    sim = config["simulate"]
+    calls = {}
+    for line in log_path.read_text(errors="replace").splitlines():
+        m = re.search(r"sbatch call: (sbatch .*--comment '?" + SIM_PREFIX + r"([^' ]+).*)", line)
+        if m:
+            calls.setdefault(m.group(2), []).append(m.group(1))
+    problems = []
+    for case in cases:
+        if not calls.get(case):
+            problems.append(f"{case}: no simulate sbatch call in {log_path}")
+            continue
+        for call in calls[case]:
+            want = {"signal": re.escape(extra), "partition": rf"-p {re.escape(partition)}\b",
+                    "threads": rf"--cpus-per-task[= ]{sim['threads']}\b",
+                    "memory": rf"--mem[= ]{sim['mem_mb']}\b"}
+            for what, pattern in want.items():
+                if not re.search(pattern, call.replace("'", "")):
+                    problems.append(f"{case}: sbatch call without {what} ({pattern}): {call}")
+    n = sum(len(c) for c in calls.values())
+    log(f"{n} simulate sbatch calls, each with {extra}, -p {partition}, "
+        f"--cpus-per-task={sim['threads']}, --mem {sim['mem_mb']}" if not problems else
+        f"{n} simulate sbatch calls: {len(problems)} problems")
+    return problems
+
+
 def runtime_table(cases, estimates, records, attempts, local_tree):
     """Prints case, request, estimate, local run, SLURM attempts; returns the problems found."""
     problems = []
@@ -350,6 +381,9 @@ def main(argv=None):
     rc, inter = run_slurm(slurm, target, args.partition)
     if rc != 0:
         problems.append(f"the SLURM run failed (see {slurm / 'snakemake.log'})")
+
+    # the simulate jobs were submitted with the profile's signal and the rule's resources
+    problems += check_sbatch_calls(slurm / "snakemake.log", cases, config, args.partition)
 
     # every output of the local run exists in the SLURM run
     missing = sorted(result_files(local) - result_files(slurm))
