@@ -16,6 +16,7 @@
 # with SLURM_CONF too (`env` prints it).
 # No accounting (slurmdbd) is set up: see tests/slurm/README.md for why it is not needed.
 set -euo pipefail
+export PATH="$PATH:/usr/sbin:/sbin"   # the daemons
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 DIR="${SLURM_TEST_DIR:-$ROOT/results/slurm-cluster}"
@@ -34,8 +35,7 @@ print_env() {
 install_packages() {
     local missing=()
     for cmd in slurmctld slurmd sbatch munged; do
-        command -v "$cmd" >/dev/null 2>&1 || PATH="$PATH:/usr/sbin" command -v "$cmd" >/dev/null 2>&1 \
-            || missing+=("$cmd")
+        command -v "$cmd" >/dev/null 2>&1 || missing+=("$cmd")
     done
     [ ${#missing[@]} -eq 0 ] && return 0
     [ "$(id -u)" -eq 0 ] || die "missing ${missing[*]}: install the Debian packages $PACKAGES (needs root)"
@@ -63,7 +63,8 @@ write_config() {
     cat >"$DIR/etc/slurm.conf" <<EOF
 # Written by tests/slurm/cluster.sh for the test cluster on $host: do not edit.
 ClusterName=transomtest
-SlurmctldHost=$host
+# every daemon on the loopback address: no traffic leaves this machine
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -98,7 +99,7 @@ KillWait=30
 InactiveLimit=0
 SlurmctldTimeout=60
 SlurmdTimeout=60
-NodeName=$host CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=${SLURM_TEST_PARTITION:-debug} Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 }
@@ -110,11 +111,9 @@ start_munge() {
         (umask 077; dd if=/dev/urandom of="$key" bs=1024 count=1 status=none)
     fi
     chmod 0600 "$key"
-    local munged
-    munged="$(command -v munged || echo /usr/sbin/munged)"
     # --force: the socket and state folders are ours, not /run/munge (munged's own checks
     # want system folders)
-    "$munged" --force --key-file="$key" --socket="$DIR/run/munge.socket" \
+    munged --force --key-file="$key" --socket="$DIR/run/munge.socket" \
         --pid-file="$DIR/run/munged.pid" --log-file="$DIR/log/munged.log" \
         --seed-file="$DIR/state/munged.seed" \
         || die "munged did not start (see $DIR/log/munged.log)"
@@ -154,19 +153,19 @@ up() {
     export SLURM_CONF="$DIR/etc/slurm.conf"
     mkdir -p "$(dirname "$SYSCONF")"
     ln -sfn "$SLURM_CONF" "$SYSCONF"
-    local sbin="/usr/sbin"
+    # a failure from here on stops what was started
+    trap 'rc=$?; if [ $rc -ne 0 ]; then down || true; fi; exit $rc' EXIT
     start_munge
-    "$(command -v slurmctld || echo $sbin/slurmctld)" -f "$SLURM_CONF" \
-        || die "slurmctld did not start (see $DIR/log/slurmctld.log)"
+    slurmctld -f "$SLURM_CONF" || die "slurmctld did not start (see $DIR/log/slurmctld.log)"
     wait_pidfile "$DIR/run/slurmctld.pid" slurmctld
-    "$(command -v slurmd || echo $sbin/slurmd)" -f "$SLURM_CONF" \
-        || die "slurmd did not start (see $DIR/log/slurmd.log)"
+    slurmd -f "$SLURM_CONF" || die "slurmd did not start (see $DIR/log/slurmd.log)"
     wait_pidfile "$DIR/run/slurmd.pid" slurmd
     local i state=""
     for i in $(seq 1 "$WAIT_S"); do
         state="$(sinfo -h -N -o '%T' 2>/dev/null | head -1)"
         if [ "$state" = "idle" ]; then
             echo "cluster.sh: up: $(sinfo -h -N -o '%N %c CPUs %m MB %T')" >&2
+            trap - EXIT
             return 0
         fi
         sleep 1
