@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 CORES ?= 2
 CONFIG ?= config/config.yaml
 
-.PHONY: study report verification test test-all test-slurm bench clean-results
+.PHONY: study report verification test test-all test-slurm test-slurm-timelimit bench clean-results
 
 $(BIN)/sphcore: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -35,7 +35,11 @@ test-all: $(BIN)/sphcore
 # the smoke study on a one-node SLURM cluster started here (root; installs slurm and munge
 # from Debian if missing), compared bitwise with a local run; tests/slurm/run.sh
 test-slurm: $(BIN)/sphcore
-	tests/slurm/run.sh
+	tests/slurm/run.sh smoke_slurm.py
+
+# the same cluster: SLURM's own --signal=TERM@300 stops one quick-study case (~6 min)
+test-slurm-timelimit: $(BIN)/sphcore
+	tests/slurm/run.sh time_limit.py
 
 bench: $(BIN)/sphcore
 	$(BIN)/sphcore bench

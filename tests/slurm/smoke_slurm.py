@@ -41,12 +41,15 @@ TIMEOUT_S = 1200
 SIM_PREFIX = "rule_simulate_wildcards_"
 
 
+NAME = Path(sys.argv[0]).stem or "smoke_slurm"
+
+
 def log(msg):
-    print(f"smoke_slurm: {msg}", flush=True)
+    print(f"{NAME}: {msg}", flush=True)
 
 
 def fail(msg):
-    print(f"smoke_slurm: error: {msg}", file=sys.stderr)
+    print(f"{NAME}: error: {msg}", file=sys.stderr)
     sys.exit(2)
 
 
