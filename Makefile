@@ -12,7 +12,8 @@ READERS_CONFIG ?= config/smoke.yaml
 READERS_APT := paraview python3-paraview chromium chromium-driver xvfb xauth fonts-dejavu-core
 READERS_PIP := selenium>=4.20,<5
 
-.PHONY: study report verification test test-all test-readers bench clean-results
+.PHONY: study report verification test test-all test-readers test-slurm test-slurm-timelimit \
+	bench clean-results
 
 $(BIN)/sphcore: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -61,6 +62,15 @@ test-readers: $(BIN)/sphcore
 	$(BIN)/snakemake --profile workflow/profiles/default --cores $(CORES) \
 		--configfile $(READERS_CONFIG) --report results/report.html
 	SPHCORE_REPORT_CONFIG=$(READERS_CONFIG) $(BIN)/pytest -q -m readers tests/readers
+
+# the smoke study on a one-node SLURM cluster started here (root; installs slurm and munge
+# from Debian if missing), compared bitwise with a local run; tests/slurm/run.sh
+test-slurm: $(BIN)/sphcore
+	tests/slurm/run.sh smoke_slurm.py
+
+# the same cluster: SLURM's own --signal=TERM@300 stops one quick-study case (~6 min)
+test-slurm-timelimit: $(BIN)/sphcore
+	tests/slurm/run.sh time_limit.py
 
 bench: $(BIN)/sphcore
 	$(BIN)/sphcore bench
