@@ -57,18 +57,40 @@ def plan_table(config: dict, rate: float = 0.9e6):
 
 
 def main(argv=None):
-    """``python -m sphcore.study.cost CONFIG.yaml [RATE]``: print the plan of a study."""
+    """``python -m sphcore.study.transom CONFIG.yaml [RATE]``: print the plan of a study; a bad
+    config or argument gives one line and exit code 2."""
+    import argparse
     import sys
 
     import pandas as pd
 
-    argv = sys.argv[1:] if argv is None else argv
-    config = yaml.safe_load(Path(argv[0]).read_text())
-    rate = float(argv[1]) if len(argv) > 1 else 0.9e6
-    table = plan_table(config, rate)
+    from sphcore.study.config import ConfigError, load_config
+
+    prog = "python -m sphcore.study.transom"
+
+    def fail(message):
+        print(f"{prog}: error: {message}", file=sys.stderr)
+        sys.exit(2)
+
+    parser = argparse.ArgumentParser(prog=prog, description="the derived cases of a study config: "
+                                     "tank, particles, steps and estimated cost")
+    parser.add_argument("config", help="study config YAML (config/config.yaml, ...)")
+    parser.add_argument("rate", nargs="?", type=float, default=0.9e6,
+                        help="planning rate, particle-steps/s (default 9e5)")
+    parser.error = lambda message: fail(f"{message}; see {prog} --help")
+    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    if not args.rate > 0:
+        fail(f"rate must be > 0, got {args.rate:g}; give particle-steps/s")
+    try:
+        config = load_config(args.config)
+    except OSError as err:
+        fail(f"{args.config}: {err.strerror or err}; check the path")
+    except (yaml.YAMLError, ConfigError) as err:
+        fail(f"{args.config}: " + " ".join(str(err).split()))
+    table = plan_table(config, args.rate)
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(table.round(3).to_string(index=False))
-    print(f"total estimated cost: {table.cost_s.sum():.0f} s at {rate:.2g} particle-steps/s; "
+    print(f"total estimated cost: {table.cost_s.sum():.0f} s at {args.rate:.2g} particle-steps/s; "
           f"largest case {table.cost_s.max():.0f} s")
 
 

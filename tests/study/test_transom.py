@@ -128,3 +128,15 @@ def test_case_names_round_trip():
     assert transom.parse_name(transom.fr_l_name(2.85, 4)) == {"family": "fr_l", "froude": 2.85, "trim_deg": 4.0}
     with pytest.raises(ValueError):
         transom.parse_name("FrX1")
+
+
+def test_plan_command_refuses_bad_input_in_one_line(tmp_path, capsys):
+    from sphcore.study.cost import main
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("fr_t: 3\n")
+    for argv in (["nope.yaml"], [str(bad)], ["config/smoke.yaml", "-3"], []):
+        with pytest.raises(SystemExit) as err:
+            main(argv)
+        lines = capsys.readouterr().err.strip().splitlines()
+        assert err.value.code == 2 and len(lines) == 1 and lines[0].startswith(
+            "python -m sphcore.study.transom: error: "), (argv, lines)
