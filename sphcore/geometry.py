@@ -93,39 +93,42 @@ def build_particles(case: Case) -> Particles:
     )
 
 
-def ghost_vectors(case: Case, particles: Particles) -> np.ndarray:
-    """(n, 2): for each boundary particle the vector to its mDBC ghost node, twice the vector to
-    the nearest point of the wall face (English et al. 2022); zero for fluid.
+def ghost_vectors(case: Case, particles: Particles) -> tuple[np.ndarray, np.ndarray]:
+    """(indices, (k, 2) vectors): for each boundary particle the vector to its mDBC ghost node,
+    twice the vector to the nearest point of the wall face (English et al. 2022); fluid particles
+    have none (only the k boundary particles are touched: no full-size temporaries).
 
     The face of a tank is its inner box (a particle off a corner mirrors through the corner); of
     a block or a body, the nearest face of its (trimmed) outer box, seen from inside. Walls are
     matched in case order, each particle to the first shape that holds it.
     """
-    out = np.zeros((particles.x.size, 2))
-    x, z, slack = particles.x, particles.z, TOL * case.dx
-    free = particles.kind == WALL
+    slack = TOL * case.dx
+    walls = np.flatnonzero(particles.kind == WALL)
+    x, z = particles.x[walls], particles.z[walls]
+    out = np.zeros((walls.size, 2))
+    free = np.ones(walls.size, dtype=bool)
     for wall in case.walls:
         if isinstance(wall, Tank):
-            boxes = wall.wall_boxes(case.dx, case.x_period, case.z_period)
-            held = np.zeros(x.size, dtype=bool)
-            for box in boxes:
+            held = np.zeros(walls.size, dtype=bool)
+            for box in wall.wall_boxes(case.dx, case.x_period, case.z_period):
                 held |= _in_box_mask(x, z, box, slack)
             mine = free & held
             (x0, z0), (x1, z1) = wall.box
-            cx = x if case.periodic_x else np.clip(x, x0, x1)
-            cz = z if case.periodic_z else np.clip(z, z0, z1)
-            out[mine] = np.column_stack([cx - x, cz - z])[mine]
+            out[mine, 0] = 0.0 if case.periodic_x else np.clip(x[mine], x0, x1) - x[mine]
+            out[mine, 1] = 0.0 if case.periodic_z else np.clip(z[mine], z0, z1) - z[mine]
         else:
             mine = free & _in_box_mask(x, z, wall.box, slack)
             out[mine] = _to_nearest_face(x[mine], z[mine], wall.box)
         free &= ~mine
+    parts, vectors = [walls], [out]
     for k, body in enumerate(case.bodies):
-        mine = (particles.kind == BODY) & (particles.body == k)
-        u, w = rotate_about(x[mine], z[mine], body.pivot, -body.rotation_rad)
+        mine = np.flatnonzero((particles.kind == BODY) & (particles.body == k))
+        u, w = rotate_about(particles.x[mine], particles.z[mine], body.pivot, -body.rotation_rad)
         v = _to_nearest_face(u, w, body.box)
         vx, vz = rotate_about(v[:, 0], v[:, 1], (0.0, 0.0), body.rotation_rad)
-        out[mine] = np.column_stack([vx, vz])
-    return 2.0 * out
+        parts.append(mine)
+        vectors.append(np.column_stack([vx, vz]).reshape(-1, 2))
+    return np.concatenate(parts), 2.0 * np.concatenate(vectors)
 
 
 def _in_box_mask(x, z, box: Box, slack: float) -> np.ndarray:

@@ -148,7 +148,8 @@ class Simulation:
                           case.periodic_z)
         F, I = S.allocate(n)
         F[S.X], F[S.Z] = particles.x, particles.z
-        F[S.GHX], F[S.GHZ] = ghost_vectors(case, particles).T
+        ghosts, vectors = ghost_vectors(case, particles)
+        F[S.GHX, ghosts], F[S.GHZ, ghosts] = vectors.T
         I[S.KIND], I[S.BODY_INDEX], I[S.PID] = particles.kind, particles.body, np.arange(n)
         fluid = particles.kind == S.FLUID
         depth = np.where(fluid, particles.surface_z - particles.z, 0.0)

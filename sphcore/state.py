@@ -17,9 +17,12 @@ TXX, TXZ, TZZ = 13, 14, 15          # SPS stress over density, tau / rho (lagged
 NTXX, NTXZ, NTZZ = 16, 17, 18       # SPS stress gathered in the current evaluation
 PRHO2 = 19                          # P / rho^2, from the EOS before each evaluation
 CV = 20                             # per particle max_j |h u_ij . r_ij / (r^2 + eta^2)|
-GHX, GHZ = 21, 22                   # boundary: vector to its mDBC ghost node (fixed, rides along)
-SHX, SHZ = 23, 24                   # fluid: shifting gradient of the last evaluation (per unit D)
-N_F_ROWS = 25
+# rows 21-22 hold, for a boundary particle, the vector to its mDBC ghost node (fixed, carried by
+# the sort) and, for a fluid particle, its shifting gradient of the last evaluation: the kinds
+# never meet, so one pair of rows serves both (16 B per particle less)
+GHX, GHZ = 21, 22
+SHX, SHZ = GHX, GHZ
+N_F_ROWS = 23
 
 # int rows
 KIND, BODY_INDEX, PID, CELL = 0, 1, 2, 3  # particle kind, index of its body, particle id, cell

@@ -24,7 +24,10 @@ def test_ghost_vectors_mirror_across_the_faces(make_case):
     case = tank_case(make_case, bodies=[{"name": "hull", "box": [[0.3, 0.3], [0.7, 0.6]],
                                          "layers": 2, "trim_deg": 10.0}])
     p = build_particles(case)
-    v = ghost_vectors(case, p)
+    idx, vectors = ghost_vectors(case, p)
+    v = np.zeros((p.x.size, 2))
+    v[idx] = vectors
+    assert np.array_equal(np.sort(idx), np.flatnonzero(p.kind != S.FLUID))  # every boundary once
     wall, body = p.kind == S.WALL, p.kind == S.BODY
     assert np.all(v[p.kind == S.FLUID] == 0.0)
     ghost = np.column_stack([p.x, p.z]) + v
