@@ -133,6 +133,10 @@ def write_result(path, snapshot_files, diagnostics, probes, meta):
                     times.append(float(src.attrs["t"]))
                     for name in SNAPSHOT_FIELDS:
                         grp.create_dataset(name, data=src[name][()])
+                    # interleaved positions: the XY geometry every XDMF reader of ParaView reads
+                    grp.create_dataset("xz", data=np.column_stack([src["x"][()], src["z"][()]]))
+            n = int(meta["n_fluid"] + meta["n_wall"] + meta["n_body"])
+            f.create_dataset("connectivity", data=np.arange(n, dtype=np.int32))
             d = f.create_group("diagnostics")
             for key, values in diagnostics.items():
                 d.create_dataset(key, data=np.asarray(values, dtype=np.float64))
@@ -158,15 +162,18 @@ def write_result(path, snapshot_files, diagnostics, probes, meta):
 
 
 def write_xdmf(h5_path, times, n):
-    """XDMF 3 temporal collection of point clouds pointing into the HDF5 snapshots."""
+    """XDMF 3 temporal collection of point clouds pointing into the HDF5 snapshots: an XY
+    geometry of the interleaved positions `xz` and a Polyvertex topology with its connectivity
+    (ParaView 5.11's Xdmf3 readers, its default for .xdmf, need both; its legacy XDMF Reader
+    reads them too)."""
     h5_path = Path(h5_path)
     name = h5_path.name
     grids = []
     for k, t in enumerate(times):
         base = f"{name}:/snapshots/{k:05d}"
-        item = (lambda field, kind="Float", prec=8:
-                f'<DataItem Dimensions="{n}" NumberType="{kind}" Precision="{prec}" '
-                f'Format="HDF">{base}/{field}</DataItem>')
+        item = (lambda field, kind="Float", prec=8, dims=f"{n}", where=base:
+                f'<DataItem Dimensions="{dims}" NumberType="{kind}" Precision="{prec}" '
+                f'Format="HDF">{where}/{field}</DataItem>')
         attrs = "".join(
             f'<Attribute Name="{f}" AttributeType="Scalar" Center="Node">{item(f)}</Attribute>'
             for f in ("u", "w", "rho", "p"))
@@ -174,8 +181,9 @@ def write_xdmf(h5_path, times, n):
                   f'{item("kind", "Int", 1)}</Attribute>')
         grids.append(
             f'<Grid Name="step{k}" GridType="Uniform"><Time Value="{t:.9g}"/>'
-            f'<Topology TopologyType="Polyvertex" NumberOfElements="{n}"/>'
-            f'<Geometry GeometryType="X_Y">{item("x")}{item("z")}</Geometry>{attrs}</Grid>')
+            f'<Topology TopologyType="Polyvertex" NumberOfElements="{n}" NodesPerElement="1">'
+            f'{item("connectivity", "Int", 4, where=name + ":")}</Topology>'
+            f'<Geometry GeometryType="XY">{item("xz", dims=f"{n} 2")}</Geometry>{attrs}</Grid>')
     text = ('<?xml version="1.0" ?>\n<Xdmf Version="3.0"><Domain>'
             '<Grid Name="particles" GridType="Collection" CollectionType="Temporal">\n'
             + "\n".join(grids) + "\n</Grid></Domain></Xdmf>\n")

@@ -6,7 +6,7 @@
 # taylor_green (sphcore/initial.py): p = -(rho0 U^2/4)(cos 2kx + cos 2kz), rho = rho0 (1 + p/B)^(1/gamma).
 # c0 = 10 U (Mach 0.1); background pressure = B = rho0 c0^2 / gamma (keeps the total pressure positive: no
 # tensile instability; it is added to P in the momentum equation only).
-# Run by `sphcore run` (rule verify_taylor_green_run); /diagnostics every probe_every give the decay series.
+# Run by `sphcore run` (rule verify_simulate, per scheme); /diagnostics every probe_every give the decay series.
 name: verify-taylor-green
 dx: 0.02
 h_over_dx: 1.3

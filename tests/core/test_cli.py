@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pytest
 
 from sphcore.cli import main
@@ -90,7 +91,10 @@ def test_run_check_info_end_to_end(tmp_path):
         assert f["meta"].attrs["case_yaml"] == TINY
         assert len(f["snapshots"]) == 3
         assert f["probes/gauge/z_surface"].shape == (5, 1)
-        assert set(f["snapshots/00000"]) == {"x", "z", "u", "w", "rho", "p", "kind"}
+        assert set(f["snapshots/00000"]) == {"x", "z", "u", "w", "rho", "p", "kind", "xz"}
+        snap = f["snapshots/00000"]
+        assert np.array_equal(snap["xz"][()], np.column_stack([snap["x"][()], snap["z"][()]]))
+        assert np.array_equal(f["connectivity"][()], np.arange(len(snap["x"])))
 
 
 @pytest.mark.parametrize("data", [b"\x00\xff\xfe\x00binary", b"name: caf\xe9\n", b"\x00\x01\x02\x03"])

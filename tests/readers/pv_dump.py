@@ -24,8 +24,8 @@ POINT_SIZE = 3
 
 
 def read_all(path):
-    """The legacy XDMF reader (ParaView's "XDMF Reader"): it reads the X_Y geometry and the
-    Polyvertex topology without connectivity that sphcore writes."""
+    """The legacy XDMF reader (ParaView's "XDMF Reader"), as `sphcore view` opens the sidecar;
+    test_default_xdmf3_reader_opens_the_sidecar checks ParaView's default reader too."""
     reader = XDMFReader(FileNames=[path])
     reader.UpdatePipelineInformation()
     times = list(reader.TimestepValues or [0.0])

@@ -194,6 +194,7 @@ def corrupt_point_count(xdmf, dest, delta=-1):
     n = int(re.search(r'NumberOfElements="(\d+)"', text).group(1))
     text = text.replace(f'NumberOfElements="{n}"', f'NumberOfElements="{n + delta}"')
     text = text.replace(f'Dimensions="{n}"', f'Dimensions="{n + delta}"')
+    text = text.replace(f'Dimensions="{n} 2"', f'Dimensions="{n + delta} 2"')
     Path(dest).write_text(text)
     return Path(dest)
 

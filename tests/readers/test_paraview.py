@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sphcore.view import run_pvpython
+
 from readers_lib import (OUTPUT, check_render, check_xdmf, corrupt_point_count, paraview_dump,
                          messages, paraview_missing, pvpython_command, run_sphcore,
                          tiny_dam_break)
@@ -110,14 +112,18 @@ def test_paraview_gui_runs_the_view_script(tiny_run, tmp_path):
     assert_standard_view(shot)
 
 
-@pytest.mark.xfail(strict=True, reason="ParaView 5.11's Xdmf3 readers (OpenDataFile's choice "
-                   "for .xdmf) crash on the X_Y geometry of the sidecar; the XDMF Reader works")
 def test_default_xdmf3_reader_opens_the_sidecar(tiny_run, tmp_path):
+    """ParaView's default reader for .xdmf (its Xdmf3 reader) reads the sidecar too (it crashed
+    on the X_Y geometry the sidecar used to have)."""
     script = tmp_path / "open.py"
     script.write_text("import sys\nfrom paraview.simple import OpenDataFile\n"
-                      "from paraview import servermanager as sm\n"
-                      "r = OpenDataFile(sys.argv[1])\nr.UpdatePipeline()\n"
-                      "print('points', sm.Fetch(r).GetNumberOfPoints())\n")
-    proc = subprocess.run(pvpython_command() + [str(script), str(tiny_run.with_suffix(".xdmf"))],
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0 and "points 1418" in proc.stdout, messages(proc)
+                      "r = OpenDataFile(sys.argv[1])\nprint('reader', r.GetXMLName())\n"
+                      "for t in r.TimestepValues:\n"
+                      "    r.UpdatePipeline(t)\n"
+                      "    print('points', r.GetDataInformation().GetNumberOfPoints())\n")
+    proc = run_pvpython(pvpython_command() + [str(script), str(tiny_run.with_suffix(".xdmf"))],
+                        timeout=300)
+    assert proc.returncode == 0, messages(proc)
+    lines = proc.stdout.splitlines()
+    assert lines[0].startswith("reader Xdmf3Reader"), lines[0]          # the default one
+    assert lines[1:] == ["points 1418"] * 3, proc.stdout                 # every step, all points

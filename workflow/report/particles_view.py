@@ -7,8 +7,8 @@ Runs inside ParaView (it is what `sphcore view` launches):
                                                 the script: the file from $SPHCORE_VIEW_FILE,
                                                 the time from $SPHCORE_VIEW_TIME, and a PNG to
                                                 $SPHCORE_VIEW_SCREENSHOT if set)
-Without --time the last snapshot is shown. The sidecar is opened with ParaView's "XDMF Reader":
-ParaView 5.11's Xdmf3 readers cannot read the X_Y geometry of sphcore's sidecar.
+Without --time the last snapshot is shown. The sidecar is opened with ParaView's "XDMF Reader"
+(its default Xdmf3 reader reads it too).
 """
 
 import argparse
