@@ -43,9 +43,6 @@ class Choice:
         """Integer code of the option spelled `name` (KeyError if unknown)."""
         return self._by_name[name].code
 
-    def __getitem__(self, name: str) -> Option:
-        return self._by_name[name]
-
     def __iter__(self):
         return iter(self.options)
 
