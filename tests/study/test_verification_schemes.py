@@ -74,3 +74,23 @@ def test_every_scheme_has_a_gap_case():
     for scheme in vconfig["schemes"]:
         spec = cases[transom_cases.gap_case_name(vconfig, scheme)]
         assert spec["physics"]["scheme"] == scheme and spec["draft_over_dx"] == 4.0
+
+
+def test_a_failed_run_is_a_fail_row_not_a_broken_dag(tmp_path):
+    import json
+
+    from sphcore.study import verification as V
+    ok = tmp_path / "still_water.status.json"
+    ok.write_text(json.dumps({"ok": True, "reason": "", "run": str(tmp_path / "still_water.h5")}))
+    bad = tmp_path / "dam_break_dx0.01.status.json"
+    bad.write_text(json.dumps({"ok": False, "reason": "sphcore: run failed: fluid particle left "
+                               "the domain", "run": str(tmp_path / "dam_break_dx0.01.h5")}))
+    assert V.run_paths({"runs": [ok], "x": "a.csv"}) == {"runs": [str(tmp_path / "still_water.h5")],
+                                                        "x": "a.csv"}
+    outputs = {"rows": tmp_path / "rows.csv", "series": tmp_path / "s.csv",
+               "figure_png": tmp_path / "f.png", "figure_pdf": tmp_path / "f.pdf"}
+    vconfig = yaml.safe_load(open("config/verification.yaml"))
+    rows = V.run_comparison("dam_break", {"runs": [ok, bad]}, outputs, vconfig)
+    assert [(r["case"], r["pass"]) for r in rows] == [("dam_break_dx0.01", "FAIL")]
+    assert "left the domain" in rows[0]["note"]
+    assert all(p.exists() for p in outputs.values())

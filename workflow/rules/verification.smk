@@ -58,11 +58,13 @@ rule verify_transom_case:
         "../scripts/make_case.py"
 
 
+# A run that stops on a failed check is a result, kept in its status file with the diagnosis (the
+# HDF5, when complete, lies beside it); the comparison of its family reports it as FAIL.
 rule verify_simulate:
     input:
         case=f"{VS}/cases/{{vcase}}.yaml",
     output:
-        run=f"{VS}/runs/{{vcase}}.h5",
+        status=f"{VS}/runs/{{vcase}}.status.json",
     wildcard_constraints:
         vcase="|".join(re.escape(n) for n in VSTATIC),
     log:
@@ -75,9 +77,9 @@ rule verify_simulate:
         runtime=30,
     params:
         solver=SOLVER,
-    shell:
-        "{params.solver} run {input.case} -o {output.run} --threads {threads} --progress log"
-        " > {log} 2>&1"
+        run=lambda wc: f"{VR}/{wc.scheme}/runs/{wc.vcase}.h5",
+    script:
+        "../scripts/verify_run.py"
 
 
 # Transom runs: a run that stops on a failed check (an ablation variant may) is a result, kept in
@@ -101,12 +103,12 @@ rule verify_simulate_transom:
         solver=SOLVER,
         run=lambda wc: f"{VR}/runs/{wc.tcase}.h5",
     script:
-        "../scripts/verify_run_transom.py"
+        "../scripts/verify_run.py"
 
 
 rule verify_taylor_green_series:
     input:
-        run=f"{VS}/runs/taylor_green.h5",
+        status=f"{VS}/runs/taylor_green.status.json",
     output:
         series=f"{VS}/series/taylor_green.csv",
     script:
@@ -131,7 +133,7 @@ rule verify_transom_metrics:
 
 rule verify_still_water:
     input:
-        run=f"{VS}/runs/still_water.h5",
+        run=f"{VS}/runs/still_water.status.json",
     output:
         rows=f"{VS}/rows/still_water.csv",
         **_vfigure("still_water", "verification_still_water.rst"),
@@ -144,8 +146,8 @@ rule verify_still_water:
 
 rule verify_channels:
     input:
-        poiseuille=f"{VS}/runs/poiseuille.h5",
-        couette=f"{VS}/runs/couette.h5",
+        poiseuille=f"{VS}/runs/poiseuille.status.json",
+        couette=f"{VS}/runs/couette.status.json",
     output:
         rows=f"{VS}/rows/channels.csv",
         **_vfigure("poiseuille_couette", "verification_channels.rst"),
@@ -159,6 +161,7 @@ rule verify_channels:
 rule verify_taylor_green:
     input:
         series=f"{VS}/series/taylor_green.csv",
+        status=f"{VS}/runs/taylor_green.status.json",
     output:
         rows=f"{VS}/rows/taylor_green.csv",
         **_vfigure("taylor_green", "verification_taylor_green.rst"),
@@ -171,7 +174,7 @@ rule verify_taylor_green:
 
 rule verify_dam_break:
     input:
-        runs=expand(f"{VS}/runs/{{c}}.h5", c=VDAM, allow_missing=True),
+        runs=expand(f"{VS}/runs/{{c}}.status.json", c=VDAM, allow_missing=True),
     output:
         rows=f"{VS}/rows/dam_break.csv",
         series=f"{VS}/series/dam_break.csv",
@@ -185,7 +188,7 @@ rule verify_dam_break:
 
 rule verify_lobovsky:
     input:
-        run=f"{VS}/runs/lobovsky_h300.h5",
+        run=f"{VS}/runs/lobovsky_h300.status.json",
     output:
         rows=f"{VS}/rows/lobovsky.csv",
         series=f"{VS}/series/lobovsky.csv",
@@ -199,8 +202,8 @@ rule verify_lobovsky:
 
 rule verify_standing_wave:
     input:
-        inviscid=f"{VS}/runs/standing_wave_inviscid.h5",
-        viscous=f"{VS}/runs/standing_wave_viscous.h5",
+        inviscid=f"{VS}/runs/standing_wave_inviscid.status.json",
+        viscous=f"{VS}/runs/standing_wave_viscous.status.json",
     output:
         rows=f"{VS}/rows/standing_wave.csv",
         **_vfigure("standing_wave", "verification_standing_wave.rst"),
@@ -213,7 +216,7 @@ rule verify_standing_wave:
 
 rule verify_floating_box:
     input:
-        run=f"{VS}/runs/floating_box.h5",
+        run=f"{VS}/runs/floating_box.status.json",
     output:
         rows=f"{VS}/rows/floating_box.csv",
         **_vfigure("floating_box", "verification_floating_box.rst"),

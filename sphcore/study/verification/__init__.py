@@ -40,8 +40,9 @@ from sphcore.study.verification.standing_wave import (damped_cosine_fit, standin
                                                       standing_wave_figure, standing_wave_omega,
                                                       standing_wave_rows, standing_wave_signal)
 from sphcore.study.verification.still_water import still_water_figure, still_water_rows
-from sphcore.study.verification.table import (G, ROOT, _fig, _save, collect_table, read_reference,
-                                              read_run, row, table_markdown, write_rows)
+from sphcore.study.verification.table import (G, ROOT, _fig, _save, collect_table, failed_runs,
+                                              failure_outputs, read_reference, read_run, row,
+                                              run_paths, table_markdown, write_rows)
 from sphcore.study.verification.taylor_green import (decay_rate, taylor_green_series,
                                                      taylor_green_fields, taylor_green_figure,
                                                      taylor_green_ke_rate, taylor_green_rows)
@@ -83,18 +84,24 @@ def run_comparison(family: str, inputs: dict, outputs: dict, vconfig: dict) -> l
     """One verification family: read its runs, write its rows (outputs["rows"]) and figures.
 
     ``inputs``/``outputs`` map names to paths (a Snakemake rule's named input and output); the
-    reference data of config/verification.yaml (``references``) are read for every family."""
+    reference data of config/verification.yaml (``references``) are read for every family. Runs
+    come as status files (workflow/scripts/verify_run.py): if one failed, the family's rows are
+    one FAIL per failed run with its diagnosis, and its other outputs placeholders."""
     if family not in FAMILIES:
         raise ValueError(f"unknown verification family {family!r} (known: {', '.join(FAMILIES)})")
     refs = {k: read_reference(ROOT / v if not Path(v).is_absolute() else v)
             for k, v in vconfig["references"].items()}
-    rows = FAMILIES[family].compare(inputs, outputs, vconfig, refs)
+    failed = failed_runs(inputs)
+    if failed:
+        rows = failure_outputs(outputs, failed)
+    else:
+        rows = FAMILIES[family].compare(run_paths(inputs), outputs, vconfig, refs)
     write_rows(rows, outputs["rows"])
     return rows
 
 
 __all__ = [
-    "FAMILIES", "Family", "G", "ROOT", "run_comparison",
+    "FAMILIES", "Family", "G", "ROOT", "failed_runs", "failure_outputs", "run_comparison", "run_paths",
     "channels", "dam_break", "floating_box", "lobovsky", "schemes", "standing_wave", "still_water",
     "table", "taylor_green", "transom_gap",
     "transom_cases",

@@ -93,6 +93,63 @@ def read_run(path) -> dict:
     return out
 
 
+STATUS_SUFFIX = ".status.json"
+
+
+def _statuses(inputs: dict):
+    """(input name, status path) of every run status file among a rule's inputs."""
+    for key, value in inputs.items():
+        for path in (value if isinstance(value, (list, tuple)) else [value]):
+            if str(path).endswith(STATUS_SUFFIX):
+                yield key, str(path)
+
+
+def failed_runs(inputs: dict) -> list:
+    """(run name, one-line diagnosis) of each failed run among the inputs (workflow/scripts/
+    verify_run.py writes the status files)."""
+    import json
+
+    out = []
+    for _, path in _statuses(inputs):
+        status = json.loads(Path(path).read_text())
+        if not status["ok"]:
+            out.append((Path(path).name[:-len(STATUS_SUFFIX)], status["reason"]))
+    return out
+
+
+def run_paths(inputs: dict) -> dict:
+    """The inputs with each run status file replaced by the result file it names."""
+    import json
+
+    def resolve(path):
+        path = str(path)
+        return json.loads(Path(path).read_text())["run"] if path.endswith(STATUS_SUFFIX) else path
+
+    return {k: [resolve(p) for p in v] if isinstance(v, (list, tuple)) else resolve(v)
+            for k, v in inputs.items()}
+
+
+def failure_outputs(outputs: dict, failed: list) -> list:
+    """Rows (one FAIL per failed run, with its diagnosis) and placeholder files for the other
+    outputs of a family whose runs did not all complete."""
+    text = "; ".join(f"{name}: {reason}" for name, reason in failed)
+    for key, path in outputs.items():
+        if key == "rows":
+            continue
+        if str(path).endswith(".csv"):
+            pd.DataFrame({"note": [f"run failed: {text}"]}).to_csv(path, index=False)
+        elif key.endswith("_png") or str(path).endswith(".png"):
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+            fig = plt.figure(figsize=(6, 1.5))
+            fig.text(0.02, 0.5, "no figure, a run failed:\n" + text[:300], fontsize=7, wrap=True,
+                     va="center")
+            _save(fig, path, outputs.get("figure_pdf"))
+    return [row(name, "the run completes", math.nan, 0.0, 0.0, "max", "",
+                f"run failed: {reason}") for name, reason in failed]
+
+
 def _save(fig, out_png, out_pdf=None):
     import matplotlib.pyplot as plt
 

@@ -1,6 +1,7 @@
-"""Run one verification transom case with `sphcore run`; a failed run is a result (e.g. an ablation
-variant that blows up): its one-line diagnosis goes to the status file instead of failing the DAG.
-A complete result of the same case file already at the run path is kept (not re-run)."""
+"""Run one verification case with `sphcore run`; a failed run is a result (an ablation variant or a
+scheme that blows up): its one-line diagnosis goes to the status file instead of failing the DAG,
+and the comparison reports it as a FAIL. A complete result of the same case file already at the
+run path is kept (not re-run)."""
 import json
 import subprocess
 from pathlib import Path
