@@ -94,3 +94,12 @@ def test_a_failed_run_is_a_fail_row_not_a_broken_dag(tmp_path):
     assert [(r["case"], r["pass"]) for r in rows] == [("dam_break_dx0.01", "FAIL")]
     assert "left the domain" in rows[0]["note"]
     assert all(p.exists() for p in outputs.values())
+
+
+def test_a_run_stopped_from_outside_is_resumed_not_recorded():
+    """SIGTERM (143), SIGINT (130) and the wall-time limit (3) stop `sphcore run` after a
+    checkpoint: workflow/scripts/verify_run.py then fails the job (no status file, so no FAIL row)
+    and its rerun resumes; a failed check (1) or a bad case (2) is a result."""
+    from sphcore.study.verification.table import interrupted
+    assert all(interrupted(rc) for rc in (3, 130, 143, -9, -15))
+    assert not any(interrupted(rc) for rc in (0, 1, 2))

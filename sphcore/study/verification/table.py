@@ -104,6 +104,17 @@ def _statuses(inputs: dict):
                 yield key, str(path)
 
 
+# exit codes of `sphcore run` that stopped it after a checkpoint without a result: the wall-time
+# limit (3), SIGINT and SIGTERM (128 + signal; sphcore.cli)
+INTERRUPTED_EXITS = (3, 130, 143)
+
+
+def interrupted(returncode: int) -> bool:
+    """True for a run stopped from outside (signal, wall-time limit): not a result to record, but a
+    job to resume (workflow/scripts/verify_run.py passes --resume)."""
+    return returncode in INTERRUPTED_EXITS or returncode < 0
+
+
 def failed_runs(inputs: dict) -> list:
     """(run name, one-line diagnosis) of each failed run among the inputs (workflow/scripts/
     verify_run.py writes the status files)."""
