@@ -1,6 +1,7 @@
 """`sphcore bench`: the 2D dam break of the DualSPHysics example geometry (a 1 m x 2 m water
 column in a 4 m x 3 m tank; laminar + SPS) at about 25k, 100k and 400k particles, with the paper's
-scheme (DBC, MLS every 30 steps) or the modern one (registry.SCHEME_PRESETS), and the scheme's
+scheme (cubic spline at h = 1.3 dx, DBC, MLS every 30 steps) or the modern one
+(registry.SCHEME_PRESETS: its kernel and h too), and the scheme's
 integrator or another. Each size and thread count runs in a fresh subprocess: after a warm-up
 (compile excluded) it times a fixed number of steps and reports the throughput, the simulated time
 and wall time per simulated second, the per-phase breakdown of the step (`timers`) and the peak
@@ -22,8 +23,6 @@ LAYERS = 3
 CASE_TEMPLATE = """
 name: bench-dam-break
 dx: {dx}
-h_over_dx: 1.3
-kernel: cubic_spline
 gravity: [0.0, -9.81]
 rho0: 1000.0
 eos: {{gamma: 7, coef_sound: 10}}

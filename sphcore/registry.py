@@ -95,14 +95,20 @@ SCHEME = Choice(
     "scheme",
     Option("paper", 0, "the paper's model: DBC walls, MLS filter every 30 steps, no density "
                        "diffusion, no shifting"),
-    Option("modern", 1, "mDBC walls, delta-SPH (Fourtakas, delta 0.1) in place of the MLS filter, "
-                        "Fickian shifting (A = 2), the one-evaluation leapfrog"),
+    Option("modern", 1, "Wendland C2 kernel at h = 1.5 dx, mDBC walls, delta-SPH (Fourtakas, "
+                        "delta 0.1) in place of the MLS filter, Fickian shifting (A = 2), the "
+                        "one-evaluation leapfrog"),
 )
 
-# the case sections (and top-level keys) each scheme presets; keys a case gives override them
+# the case sections (and top-level keys) each scheme presets; keys a case gives override them.
+# modern's kernel: the cubic spline at h = 1.3 dx turns a standing wave's energy into particle-scale
+# noise (period -2.9 %, damping ratio 0.035 at nu = 1e-6); Wendland C2 at h = 1.5 dx, whose support
+# 2h = 3 dx is the three wall layers of the paper's set-up, gives -1.0 % and 0.0035
+# (docs/verification.md, "The modern scheme's kernel")
 SCHEME_PRESETS = {
     "paper": {},
-    "modern": {"boundary": {"model": "mdbc"},
+    "modern": {"kernel": "wendland_c2", "h_over_dx": 1.5,
+               "boundary": {"model": "mdbc"},
                "density_filter": {"model": "none"},
                "density_diffusion": {"model": "fourtakas", "delta": 0.1},
                "shifting": {"model": "fickian", "coefficient": 2.0},

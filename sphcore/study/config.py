@@ -198,10 +198,14 @@ def _check_convergence(config: dict) -> None:
 
 
 def _check_cross_keys(config: dict) -> None:
-    from sphcore.study.transom import fr_l_name, fr_t_name, study_cases
+    from sphcore.study.transom import fr_l_name, fr_t_name, scheme_value, study_cases
 
     _check_draft_rounding(config)
-    support = 2.0 * config["physics"]["h_over_dx"]
+    support = 2.0 * scheme_value(config["physics"], "h_over_dx")
+    if config["physics"]["boundary_layers"] < support - 1e-9:
+        raise ConfigError("physics.boundary_layers", f"{config['physics']['boundary_layers']} wall "
+                          f"layers are thinner than the kernel support 2h = {support:g} dx; use at "
+                          f"least {math.ceil(support - 1e-9)}")
     if config["flume"]["buffer_layers"] < support - 1e-9:
         raise ConfigError("flume.buffer_layers", f"{config['flume']['buffer_layers']} dx is thinner "
                           f"than the kernel support 2h = {support:g} dx; use at least "

@@ -205,6 +205,12 @@ def _travels(family: str, fam: dict, draft: float, body_l: float, wavelength: fl
     return probe_len, settle, fam["window_over_draft"] * draft, math.inf
 
 
+def scheme_value(phys: dict, key: str):
+    """A physics value that the config's scheme may preset (kernel, h_over_dx): the preset's
+    (registry.SCHEME_PRESETS), else the config's."""
+    return SCHEME_PRESETS[phys.get("scheme", SCHEME.default)].get(key, phys[key])
+
+
 def plan_case(spec: dict) -> CasePlan:
     """Derive a CasePlan from one entry of :func:`study_cases` or :func:`still_cases`."""
     g = float(spec["gravity_m_per_s2"])
@@ -226,7 +232,7 @@ def plan_case(spec: dict) -> CasePlan:
             depth_for_depth_froude(speed, fam["max_depth_froude"], g),
             fam["min_depth_over_draft"] * draft)
         depth = whole_dx(depth, dx, up=True)    # up: U / sqrt(g H) stays <= max_depth_froude
-    h = phys["h_over_dx"] * dx
+    h = scheme_value(phys, "h_over_dx") * dx
     fr_h = depth_froude(speed, depth, g)
     k = finite_depth_wavenumber(speed, depth, g)
     wavelength = 2.0 * math.pi / k if math.isfinite(k) else math.nan

@@ -7,11 +7,14 @@ import pytest
 import yaml
 
 from sphcore.case import parse_case
+from sphcore.study import transom
 from sphcore.study.verification import floating_box, schemes, transom_cases, transom_gap
 from sphcore.study.verification.table import G, collect_table, write_rows
 
 CASE = """name: c
 dx: 0.05
+h_over_dx: 1.3
+kernel: cubic_spline
 density_filter: {model: mls, every: 30}
 boundary: {model: dbc}
 time: {end: 1.0, snapshot_every: 1.0, probe_every: 1.0}
@@ -25,6 +28,7 @@ def test_case_for_scheme():
     modern = parse_case(schemes.case_text_for_scheme(CASE, "modern"))
     assert (modern.scheme, modern.boundary.model, modern.density_filter.model,
             modern.shifting.model, modern.name) == ("modern", "mdbc", "none", "fickian", "c-modern")
+    assert (modern.kernel, modern.h_over_dx) == ("wendland_c2", 1.5)    # the preset's, not the file's
     with pytest.raises(ValueError, match="unknown scheme"):
         schemes.case_text_for_scheme(CASE, "fancy")
     assert schemes.scheme_of("results/verification/modern/rows/x.csv") == "modern"
@@ -74,6 +78,12 @@ def test_every_scheme_has_a_gap_case():
     for scheme in vconfig["schemes"]:
         spec = cases[transom_cases.gap_case_name(vconfig, scheme)]
         assert spec["physics"]["scheme"] == scheme and spec["draft_over_dx"] == 4.0
+        plan = transom.plan_case(spec)
+        doc = transom.case_document(plan, spec)
+        h_over_dx = {"paper": 1.3, "modern": 1.5}[scheme]           # the scheme decides h
+        assert (doc["kernel"], doc["h_over_dx"]) == (
+            {"paper": "cubic_spline", "modern": "wendland_c2"}[scheme], h_over_dx)
+        assert plan.h_m == pytest.approx(h_over_dx * plan.dx_m)
 
 
 def test_a_failed_run_is_a_fail_row_not_a_broken_dag(tmp_path):

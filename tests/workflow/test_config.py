@@ -49,6 +49,8 @@ def _set(cfg, dotted, value):
     ("flume.plate_over_draft", 5, "flume.plate_over_draft", "less than the minimum of 10"),
     ("flume.outflow_wavelengths", 0.5, "flume.outflow_wavelengths", "less than the minimum of 1"),
     ("flume.buffer_layers", 2, "flume.buffer_layers", "thinner than the kernel support 2h = 2.6 dx"),
+    ("physics.boundary_layers", 2, "physics.boundary_layers",
+     "2 wall layers are thinner than the kernel support 2h = 2.6 dx; use at least 3"),
     ("flume.length_m", 3.0, "flume.length_m", "not a known key"),
     ("study", "../quick", "study", "not a safe folder name"),
     ("study", "a b", "study", "not a safe folder name"),
@@ -170,3 +172,12 @@ def test_results_dir_command(tmp_path):
         res = run(*args)
         assert res.returncode == 2 and res.stdout == "" and len(res.stderr.splitlines()) == 1, res
     assert "study: '../quick' is not a safe folder name" in run("config/config.yaml", str(bad)).stderr
+
+
+def test_wall_layers_are_checked_against_the_schemes_support():
+    """The modern scheme's h = 1.5 dx (registry.SCHEME_PRESETS) needs 3 layers, not the config's
+    h_over_dx = 1.3: the scheme decides h."""
+    cfg = _set(_set(load(), "physics.scheme", "modern"), "physics.boundary_layers", 3)
+    check_config(cfg, SCHEMA)
+    with pytest.raises(ConfigError, match="kernel support 2h = 3 dx; use at least 3"):
+        check_config(_set(cfg, "physics.boundary_layers", 2), SCHEMA)

@@ -105,7 +105,7 @@ properties:
       scheme:
         enum: [paper, modern]
         default: paper
-        description: "paper (DBC, MLS, as the config) or modern (mDBC, delta-SPH, shifting: the preset of sphcore.registry.SCHEME_PRESETS replaces density_filter and density_diffusion)"
+        description: "paper (DBC, MLS, as the config) or modern (Wendland C2 at h = 1.5 dx, mDBC, delta-SPH, shifting, leapfrog: the preset of sphcore.registry.SCHEME_PRESETS replaces kernel, h_over_dx, density_filter and density_diffusion)"
 
   probes:
     type: object
