@@ -197,8 +197,16 @@ def _check_convergence(config: dict) -> None:
                               "choose a ratio and T/dx whose T/dx / ratio^2 is a whole number >= 1")
 
 
+def scheme_value(phys: dict, key: str):
+    """A physics value that the config's scheme may preset (kernel, h_over_dx): the preset's
+    (sphcore.registry.SCHEME_PRESETS), else the config's."""
+    from sphcore.registry import SCHEME, SCHEME_PRESETS
+
+    return SCHEME_PRESETS[phys.get("scheme", SCHEME.default)].get(key, phys[key])
+
+
 def _check_cross_keys(config: dict) -> None:
-    from sphcore.study.transom import fr_l_name, fr_t_name, scheme_value, study_cases
+    from sphcore.study.transom import fr_l_name, fr_t_name, study_cases
 
     _check_draft_rounding(config)
     support = 2.0 * scheme_value(config["physics"], "h_over_dx")

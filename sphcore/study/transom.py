@@ -43,6 +43,7 @@ import yaml
 
 from sphcore.registry import SCHEME, SCHEME_PRESETS
 
+from .config import scheme_value
 from .lattice import MAX_DRAFT_ROUNDING, draft_rounding, whole_dx  # noqa: F401
 from .names import fr_l_name, fr_t_name, parse_name, still_name  # noqa: F401
 from .waves import (deep_water_wavelength, depth_for_depth_froude, depth_froude,  # noqa: F401
@@ -203,12 +204,6 @@ def _travels(family: str, fam: dict, draft: float, body_l: float, wavelength: fl
     probe_len = fam["probe_over_draft"] * draft
     settle = max(fam["settle_over_draft"] * draft, probe_len)
     return probe_len, settle, fam["window_over_draft"] * draft, math.inf
-
-
-def scheme_value(phys: dict, key: str):
-    """A physics value that the config's scheme may preset (kernel, h_over_dx): the preset's
-    (registry.SCHEME_PRESETS), else the config's."""
-    return SCHEME_PRESETS[phys.get("scheme", SCHEME.default)].get(key, phys[key])
 
 
 def plan_case(spec: dict) -> CasePlan:
@@ -388,8 +383,7 @@ def read_plan(path) -> CasePlan:
 # ---------------------------------------------------------------------------- cost estimate
 # The size and cost estimates live in sphcore.study.cost; they stay reachable from here
 # (transom.particle_counts, transom.runtime_minutes, ...) without an import cycle.
-_COST = ("particle_counts", "estimated_steps", "estimate", "plan_table", "setup_table",
-         "runtime_minutes", "main")
+_COST = ("particle_counts", "estimated_steps", "estimate", "plan_table", "setup_table", "runtime_minutes", "main")
 
 
 def __getattr__(name):
