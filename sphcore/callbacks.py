@@ -78,7 +78,11 @@ class Every(Callback):
         t = sim.t
         if t >= self.k * self.every - EVENT_EPS:
             self.act(sim)
-            self.k = math.floor(t / self.every + EVENT_EPS) + 1
+            # the next event lies beyond t + EVENT_EPS, the same absolute tolerance as the test
+            # above: a chunk ends at the first step at or past t_event - EVENT_EPS, and a step
+            # that ended inside (t_event - EVENT_EPS, t_event) once left k unchanged (an endless
+            # loop of samples at one time: a Lobovsky run hung at t = 0.1394 s)
+            self.k = max(self.k + 1, math.floor((t + EVENT_EPS) / self.every) + 1)
 
     def act(self, sim):
         raise NotImplementedError
