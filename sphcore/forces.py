@@ -4,10 +4,14 @@ For a fluid particle i, over neighbours j within 2h (all kinds): continuity (pap
 (Eq. 7), laminar viscosity (Lo & Shao 2002) or artificial viscosity (Monaghan 1992), the SPS stress
 (Dalrymple & Rogers 2006, Eq. 16) with the velocity gradient for the next stress (lagged one
 evaluation, as SPHysics), and optional density diffusion over fluid neighbours (delta-SPH).
+With the mDBC no-slip velocity (`boundary.velocity: no_slip`, sphcore.mdbc) a wall or body
+particle enters the viscous terms (laminar viscosity, the velocity gradient of the SPS stress)
+with its mirrored velocity UB, WB; continuity and artificial viscosity keep its own velocity.
 A boundary particle (dynamic boundary condition, Dalrymple & Knio 2001) gathers d rho/dt and the
 fluid's force on it (pressure, viscosity, the fluid's SPS stress) over fluid neighbours only, a
 wall or body particle also over open-boundary buffer particles (fluid outside the domain: else a
-wall beyond an outflow is compressed without end by the fluid that arrives and is converted).
+wall beyond an outflow is compressed without end by the fluid that arrives and is converted);
+with mDBC its d rho/dt is zero, its density being the ghost node's (set before each evaluation).
 Every particle is written by one thread only: the loop is race free and bitwise reproducible.
 """
 
@@ -18,11 +22,12 @@ from numba import njit, prange
 from .eos import tait_pressure, tait_sound_speed
 from .kernels import kernel_f
 from .neighbours import N_SEGMENTS, cell_coords, segment, separation
-from .state import (AX, AZ, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DIVR, DRHO, FLUID, INFLOW, KIND,
-                    NTXX, NTXZ, NTZZ, P_ALPHA, P_B, P_C0, P_CI, P_CS, P_DELTA, P_ETA2, P_GAMMA,
-                    P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB, P_RHO0, P_SPS_DELTA, PRHO2,
-                    Q_DIFFUSION, Q_KERNEL, Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX,
-                    TXZ, TZZ, U, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, X, Z)
+from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DIVR,
+                    DRHO, FLUID, INFLOW, KIND, NTXX, NTXZ, NTZZ, PRHO2, P_ALPHA, P_B, P_C0, P_CI,
+                    P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB,
+                    P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_DIFFUSION, Q_KERNEL, Q_NO_SLIP, Q_SHIFTING,
+                    Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U, UB, VISC_ARTIFICIAL,
+                    VISC_LAMINAR_SPS, W, WB, X, Z)
 from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
                     convective_dt_term, density_diffusion, hydrostatic_density_difference,
                     laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
@@ -51,6 +56,8 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     sps = iprm[Q_VISC] == VISC_LAMINAR_SPS
     diffusion = iprm[Q_DIFFUSION]
     shifting = iprm[Q_SHIFTING] != SHIFTING_NONE
+    no_slip = iprm[Q_NO_SLIP] != 0
+    mdbc = iprm[Q_BOUNDARY] == BOUNDARY_MDBC
     ddt = prm[P_DELTA] * h * c0
     rho0, b, gamma = prm[P_RHO0], prm[P_B], prm[P_GAMMA]
     hydro = rho0 * abs(prm[P_GZ]) / b
@@ -58,7 +65,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     ci_d2 = prm[P_CI] * prm[P_SPS_DELTA] ** 2
     gx, gz = prm[P_GX], prm[P_GZ]
     x, z, u, w, rho = F[X], F[Z], F[U], F[W], F[RHO]
-    prho2 = F[PRHO2]
+    prho2, ub, wb = F[PRHO2], F[UB], F[WB]
     txx, txz, tzz = F[TXX], F[TXZ], F[TZZ]
     kind, cell = I[KIND], I[CELL]
     for i in prange(n):
@@ -69,6 +76,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
         txxi, txzi, tzzi = txx[i] * inv_rhoi, txz[i] * inv_rhoi, tzz[i] * inv_rhoi
         fluid_i = kind[i] == FLUID
         solid_i = kind[i] < INFLOW and not fluid_i  # a wall or body particle
+        uvi, wvi = (ub[i], wb[i]) if no_slip and solid_i else (ui, wi)
         cx, cz = cell_coords(cell[i], gi)
         ax = az = drho = cvmax = 0.0
         dudx = dudz = dwdx = dwdz = 0.0
@@ -88,6 +96,11 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 inv_rhoj = 1.0 / rhoj
                 inv_re = 1.0 / (r2 + eta2)
                 udotr = du * dx + dw * dz
+                duv, dwv = du, dw  # the velocity difference of the viscous terms
+                if no_slip and not (fluid_i and fluid_j):
+                    solid_j = not fluid_j and kind[j] < INFLOW
+                    duv = uvi - (ub[j] if solid_j else u[j])
+                    dwv = wvi - (wb[j] if solid_j else w[j])
                 drho += continuity_rate(m, udotr, fac)
                 mf = m * fac
                 px, pz = pressure_acceleration(mf, pi_, prho2[j], dx, dz)
@@ -101,7 +114,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                         ax -= vx
                         az -= vz
                 else:
-                    vx, vz = laminar_viscosity(mf, nu, r2, inv_re, rhoi, rhoj, du, dw)
+                    vx, vz = laminar_viscosity(mf, nu, r2, inv_re, rhoi, rhoj, duv, dwv)
                     ax += vx
                     az += vz
                 if sps:
@@ -113,7 +126,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 if not fluid_i:
                     continue
                 if sps:
-                    gxx, gxz, gzx, gzz = velocity_gradient(mf * inv_rhoj, du, dw, dx, dz)
+                    gxx, gxz, gzx, gzz = velocity_gradient(mf * inv_rhoj, duv, dwv, dx, dz)
                     dudx += gxx
                     dudz += gxz
                     dwdx += gzx
@@ -128,7 +141,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                     if diffusion == DIFFUSION_FOURTAKAS:
                         drho_ji -= hydrostatic_density_difference(rho0, hydro, gamma, dz)
                     drho -= density_diffusion(ddt, drho_ji, mf, inv_rhoj)
-        F[DRHO, i] = drho
+        F[DRHO, i] = 0.0 if mdbc and solid_i else drho  # mDBC sets a wall's density (sphcore.mdbc)
         F[CV, i] = cvmax
         F[AX, i] = ax + gx if fluid_i else ax
         F[AZ, i] = az + gz if fluid_i else az

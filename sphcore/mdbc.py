@@ -13,6 +13,14 @@ and rho_b = rho_g + grad rho . (r_b - r_g), the linear extrapolation back to the
 Fallback where A is near singular (|det A| < MDBC_DET_MIN: few fluid neighbours of the node, a
 free surface close by): the Shepard value sum m_j W / sum V_j W; with no fluid neighbour at all,
 rho0. As with DBC the result is clamped at rho0 from below, so that walls never attract fluid.
+
+No-slip (`boundary.velocity: no_slip`): the particle shows the viscous terms the velocity
+u_b = 2 u_wall - u_g, u_g the fluid velocity at the node by the same corrected interpolation (the
+first row of A^-1 [sum V_j W u_j, sum V_j dW/dx u_j, sum V_j dW/dz u_j]; Shepard in the
+fallback), so that the velocity interpolated across the wall face equals the wall's there (Morris,
+Fox & Zhu 1997, whose boundary particles take the fluid velocity extrapolated through the wall; the
+no-slip mode of DualSPHysics 5.4's mDBC mirrors the ghost velocity in this way). Exact for a
+linear shear; without fluid near the node, u_b = u_wall.
 """
 
 import math
@@ -21,7 +29,8 @@ from numba import njit, prange
 
 from .kernels import kernel_f, kernel_w
 from .neighbours import G_LX, G_LZ, G_X0, G_Z0, GI_PX, GI_PZ, N_SEGMENTS, cell_xz, segment, separation
-from .state import BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0, Q_KERNEL, RHO, WALL, X, Z
+from .state import (BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0, Q_KERNEL, Q_NO_SLIP,
+                    RHO, U, UB, W, WALL, WB, X, Z)
 
 # |det A| of the dimensionless system (about 1 with a full kernel support), as DualSPHysics
 MDBC_DET_MIN = 1e-3
@@ -37,13 +46,15 @@ def _wrap(v, lo, length, periodic):
 
 @njit(cache=True, parallel=True, fastmath=True)
 def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
-    """Set every wall and body particle's density from its ghost node (module docstring); open-
-    boundary buffers set their own (sphcore.openbc)."""
+    """Set every wall and body particle's density from its ghost node, and with no-slip its
+    viscous velocity UB, WB (module docstring); open-boundary buffers set their own
+    (sphcore.openbc)."""
     n = F.shape[1]
     h, m, kalpha, kernel, rho0 = prm[P_H], prm[P_M], prm[P_KALPHA], iprm[Q_KERNEL], prm[P_RHO0]
     h2x4 = 4.0 * h * h
-    x, z, rho = F[X], F[Z], F[RHO]
+    x, z, rho, vel_u, vel_w = F[X], F[Z], F[RHO], F[U], F[W]
     kind = I[KIND]
+    no_slip = iprm[Q_NO_SLIP] != 0
     for i in prange(n):
         if kind[i] != WALL and kind[i] != BODY:
             continue
@@ -52,6 +63,7 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
         zg = _wrap(z[i] + nz, g[G_Z0], g[G_LZ], gi[GI_PZ] != 0)
         cx, cz = cell_xz(xg, zg, g, gi)
         s0 = s1 = s2 = 0.0
+        su0 = su1 = su2 = sw0 = sw1 = sw2 = 0.0
         a11 = a12 = a13 = a21 = a22 = a23 = a31 = a32 = a33 = 0.0
         for seg in range(N_SEGMENTS):
             j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
@@ -69,6 +81,13 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
                 s2 += m * frz
                 vw, vfx, vfz = v * w, v * frx, v * frz
                 a11 += vw
+                uj, wj = vel_u[j], vel_w[j]
+                su0 += uj * vw
+                su1 += uj * vfx
+                su2 += uj * vfz
+                sw0 += wj * vw
+                sw1 += wj * vfx
+                sw2 += wj * vfz
                 a12 += dx * vw
                 a13 += dz * vw
                 a21 += vfx
@@ -81,14 +100,21 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
         c12 = a23 * a31 - a21 * a33
         c13 = a21 * a32 - a22 * a31
         det = a11 * c11 + a12 * c12 + a13 * c13
+        ug, wg = vel_u[i], vel_w[i]  # the node's velocity: the wall's own without fluid near it
         if abs(det) >= MDBC_DET_MIN:
             # first row and the gradient rows of A^-1 s (cofactors over det)
-            rho_g = (c11 * s0 + (a13 * a32 - a12 * a33) * s1 + (a12 * a23 - a13 * a22) * s2) / det
+            b1, b2, b3 = c11 / det, (a13 * a32 - a12 * a33) / det, (a12 * a23 - a13 * a22) / det
+            rho_g = b1 * s0 + b2 * s1 + b3 * s2
             grx = -(c12 * s0 + (a11 * a33 - a13 * a31) * s1 + (a13 * a21 - a11 * a23) * s2) / det
             grz = -(c13 * s0 + (a12 * a31 - a11 * a32) * s1 + (a11 * a22 - a12 * a21) * s2) / det
             value = rho_g - grx * nx - grz * nz
+            ug, wg = b1 * su0 + b2 * su1 + b3 * su2, b1 * sw0 + b2 * sw1 + b3 * sw2
         elif a11 > 0.0:
             value = s0 / a11
+            ug, wg = su0 / a11, sw0 / a11
         else:
             value = rho0
         rho[i] = max(value, rho0)
+        if no_slip:
+            F[UB, i] = 2.0 * vel_u[i] - ug
+            F[WB, i] = 2.0 * vel_w[i] - wg

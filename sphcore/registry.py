@@ -84,6 +84,15 @@ BOUNDARY = Choice(
                       "node mirrored across the wall face"),
 )
 
+BOUNDARY_VELOCITY = Choice(
+    "boundary.velocity",
+    Option("wall", 0, "wall and body particles interact with their own (prescribed) velocity "
+                      "(the paper's model)"),
+    Option("no_slip", 1, "mDBC no-slip: in the viscous terms a wall or body particle takes "
+                         "2 v_wall - v_ghost, the fluid velocity interpolated at its ghost node "
+                         "mirrored (Morris et al. 1997; the no-slip mode of DualSPHysics 5.4's mDBC)"),
+)
+
 SHIFTING = Choice(
     "shifting.model",
     Option("none", 0, "no particle shifting (the paper's model)"),
@@ -95,9 +104,9 @@ SCHEME = Choice(
     "scheme",
     Option("paper", 0, "the paper's model: DBC walls, MLS filter every 30 steps, no density "
                        "diffusion, no shifting"),
-    Option("modern", 1, "Wendland C2 kernel at h = 1.5 dx, mDBC walls, delta-SPH (Fourtakas, "
-                        "delta 0.1) in place of the MLS filter, Fickian shifting (A = 2), the "
-                        "one-evaluation leapfrog"),
+    Option("modern", 1, "Wendland C2 kernel at h = 1.5 dx, mDBC walls with the no-slip velocity, "
+                        "delta-SPH (Fourtakas, delta 0.1) in place of the MLS filter, Fickian "
+                        "shifting (A = 2), the one-evaluation leapfrog"),
 )
 
 # the case sections (and top-level keys) each scheme presets; keys a case gives override them.
@@ -108,7 +117,7 @@ SCHEME = Choice(
 SCHEME_PRESETS = {
     "paper": {},
     "modern": {"kernel": "wendland_c2", "h_over_dx": 1.5,
-               "boundary": {"model": "mdbc"},
+               "boundary": {"model": "mdbc", "velocity": "no_slip"},
                "density_filter": {"model": "none"},
                "density_diffusion": {"model": "fourtakas", "delta": 0.1},
                "shifting": {"model": "fickian", "coefficient": 2.0},
@@ -149,7 +158,7 @@ PROBE_KIND = Choice(
     Option("flux", 3, "volume flux through vertical lines, m^2/s"),
 )
 
-CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, BOUNDARY, SHIFTING, INTEGRATOR,
+CHOICES = (KERNEL, VISCOSITY, DENSITY_FILTER, DENSITY_DIFFUSION, BOUNDARY, BOUNDARY_VELOCITY, SHIFTING, INTEGRATOR,
            SCHEME, PARTICLE_KIND, OPEN_BOUNDARY_KIND, PROBE_KIND)
 
 

@@ -85,9 +85,9 @@ def _run(case, out_path, signals, threads, progress, stream, resume, checkpoint_
     every_min = case.checkpoint.every_minutes if checkpoint_minutes is None else checkpoint_minutes
     every_steps = case.checkpoint.every_steps if checkpoint_steps is None else checkpoint_steps
     wall_limit = case.checks.max_wall_time_s if max_wall_time_s is None else max_wall_time_s
+    sim = Simulation.from_case(case)  # a case refused here leaves any earlier work folder as it was
     work = WorkDir(out_path)
     work.prepare(fresh=not resume)
-    sim = Simulation.from_case(case)
     recorder = Recorder(sim)
     clock = WallClock(wall_limit)
     probes = ProbeSampler(case.time.probe_every, recorder)

@@ -16,6 +16,7 @@ from numba import njit
 
 from . import initial, openbc, timers
 from . import state as S
+from .case import CaseError
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds, ghost_vectors
 from .integrate import advance, evaluate
@@ -42,7 +43,11 @@ def sound_speed(case, particles):
     height = float(np.max(particles.surface_z[fluid]) - np.min(particles.z[fluid]) + 0.5 * case.dx)
     umax = max([math.hypot(*b.motion.velocity) for b in case.bodies]
                + [math.hypot(*b.velocity) for b in case.open_boundaries], default=0.0)
-    return sound_speed_c0(case.eos.coef_sound, gravity_magnitude(case), height, umax)
+    c0 = sound_speed_c0(case.eos.coef_sound, gravity_magnitude(case), height, umax)
+    if c0 <= 0.0:
+        raise CaseError("eos.coef_sound", "gives c0 = 0 without gravity, a moving body or an inflow "
+                        "(c0 = coef_sound max(sqrt(g H), U_max))", "give eos.c0 [m/s]")
+    return c0
 
 
 def parameters(case, c0):
@@ -78,6 +83,7 @@ def parameters(case, c0):
     iprm[S.Q_DIFFUSION] = DENSITY_DIFFUSION.code(case.density_diffusion.model)
     iprm[S.Q_BOUNDARY] = BOUNDARY.code(case.boundary.model)
     iprm[S.Q_SHIFTING] = SHIFTING.code(case.shifting.model)
+    iprm[S.Q_NO_SLIP] = int(case.boundary.velocity == "no_slip")
     iprm[S.Q_INTEGRATOR] = INTEGRATOR.code(case.integrator)
     return prm, iprm
 

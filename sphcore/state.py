@@ -24,7 +24,9 @@ CV = 20                             # per particle max_j |h u_ij . r_ij / (r^2 +
 GHX, GHZ = 21, 22
 SHX, SHZ = GHX, GHZ
 DIVR = 23                           # div r of a fluid particle in the last evaluation (shifting)
-N_F_ROWS = 24
+UB, WB = 24, 25                     # velocity a wall or body particle shows the viscous terms (mDBC
+                                    # no-slip: 2 v_wall - v_ghost), set before each evaluation
+N_F_ROWS = 26
 
 # int rows
 # particle kind, index of its body (of its open boundary for buffer particles), particle id, cell
@@ -51,8 +53,8 @@ def allocate(n):
 N_PRM = 21
 # integer parameter vector iprm
 (Q_KERNEL, Q_VISC, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION, Q_BOUNDARY, Q_SHIFTING,
- Q_INTEGRATOR) = range(8)
-N_IPRM = 8
+ Q_INTEGRATOR, Q_NO_SLIP) = range(9)
+N_IPRM = 9
 # option codes (registry), as compile-time constants of the kernels
 VISC_LAMINAR_SPS, VISC_ARTIFICIAL = VISCOSITY.code("laminar_sps"), VISCOSITY.code("artificial")
 FILTER_NONE, FILTER_MLS = DENSITY_FILTER.code("none"), DENSITY_FILTER.code("mls")

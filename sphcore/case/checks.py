@@ -2,7 +2,8 @@
 
 Ordered boxes and intervals, wave amplitudes below their box height, unique names, probe frames
 and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, fluid
-inside tanks, bodies clear of walls, an initial field not combined with box velocities. Each
+inside tanks, bodies clear of walls, an initial field not combined with box velocities, the
+no-slip boundary velocity only with mDBC (its ghost nodes). Each
 refusal is a one-line CaseError; a body is named bodies[i] (name).
 """
 
@@ -27,6 +28,14 @@ def check_case(case: Case) -> None:
     _check_bodies_clear_of_walls(case)
     _check_initial(case)
     _check_open_boundaries(case)
+    _check_boundary(case)
+
+
+def _check_boundary(case: Case) -> None:
+    """The no-slip velocity is mirrored from the mDBC ghost node: DBC has none."""
+    if case.boundary.velocity == "no_slip" and case.boundary.model != "mdbc":
+        raise CaseError("boundary.velocity", f"no_slip needs the ghost nodes of boundary.model mdbc, "
+                        f"not {case.boundary.model}", "set boundary.model: mdbc or boundary.velocity: wall")
 
 
 def _boxes(case: Case):

@@ -12,8 +12,8 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..registry import (BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR, KERNEL, SCHEME,
-                        SHIFTING, VISCOSITY)
+from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR,
+                        KERNEL, SCHEME, SHIFTING, VISCOSITY)
 
 from .shapes import Body, BowRake, Box, Motion, Point, rotate_about  # noqa: F401
 
@@ -82,9 +82,11 @@ class DensityDiffusion:
 
 @dataclass(frozen=True)
 class Boundary:
-    """Boundary model of walls and bodies: dbc (the paper's) or mdbc."""
+    """Boundary model of walls and bodies: dbc (the paper's) or mdbc; the velocity they show the
+    viscous terms: their own (wall) or the mDBC no-slip mirror (no_slip, needs mdbc)."""
 
     model: str = BOUNDARY.default
+    velocity: str = BOUNDARY_VELOCITY.default
 
 
 @dataclass(frozen=True)

@@ -279,10 +279,19 @@ _SECTIONS = {"eos": M.Eos, "viscosity": M.Viscosity, "density_filter": M.Density
 
 
 def with_scheme(raw: dict) -> dict:
-    """raw with its scheme's preset sections filled in under the keys the case gives."""
+    """raw with its scheme's preset sections filled in under the keys the case gives; a section
+    whose `model` the case changes takes none of the preset's other keys (they belong to the
+    preset's model: `boundary: {model: dbc}` drops mDBC's no-slip velocity)."""
     preset = SCHEME_PRESETS[raw.get("scheme", SCHEME.default)]
-    return {**raw, **{key: ({**value, **raw.get(key, {})} if isinstance(value, dict)
-                            else raw.get(key, value)) for key, value in preset.items()}}
+
+    def section(key, value):
+        given = raw.get(key, {})
+        if given.get("model", value.get("model")) != value.get("model"):
+            return given
+        return {**value, **given}
+
+    return {**raw, **{key: (section(key, value) if isinstance(value, dict) else raw.get(key, value))
+                      for key, value in preset.items()}}
 _INTEGERS = ("every", "every_steps")
 
 

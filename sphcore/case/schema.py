@@ -20,8 +20,8 @@ import dataclasses
 import json
 
 from .. import initial
-from ..registry import (BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR, KERNEL,
-                        OPEN_BOUNDARY_KIND, PROBE_KIND, SCHEME, SHIFTING, VISCOSITY)
+from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR,
+                        KERNEL, OPEN_BOUNDARY_KIND, PROBE_KIND, SCHEME, SHIFTING, VISCOSITY)
 from . import model as M
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
@@ -231,7 +231,9 @@ def case_schema() -> dict:
         "density_diffusion": mapping({"model": choice(DENSITY_DIFFUSION, "density diffusion model",
                                                       DENSITY_DIFFUSION.default),
                                       "delta": non_negative()}, cls=M.DensityDiffusion),
-        "boundary": mapping({"model": choice(BOUNDARY, "boundary model", BOUNDARY.default)},
+        "boundary": mapping({"model": choice(BOUNDARY, "boundary model", BOUNDARY.default),
+                             "velocity": choice(BOUNDARY_VELOCITY, "boundary velocity in the viscous terms",
+                                                BOUNDARY_VELOCITY.default)},
                             cls=M.Boundary),
         "shifting": mapping({"model": choice(SHIFTING, "shifting model", SHIFTING.default),
                              "coefficient": positive("A of D = A h |u| dt")}, cls=M.Shifting),

@@ -43,6 +43,8 @@ def one_error_line(capsys, argv):
     (TINY.replace("dx: 0.05", "dx: 0.05\nbogus: 1"), "bogus"),
     (TINY.replace("end: 0.02", "end: fast"), "time.end"),
     (TINY.replace("kind: pressure", "kind: thermometer"), "probes[1].kind"),
+    (TINY.replace("dx: 0.05", "dx: 0.05\ngravity: [0.0, 0.0]"), "eos.coef_sound"),   # c0 = 0
+    (TINY.replace("dx: 0.05", "dx: 0.05\nboundary: {velocity: no_slip}"), "boundary.velocity"),
 ])
 def test_run_refuses_bad_case(tmp_path, capsys, text, key):
     case = tmp_path / "case.yaml"
@@ -51,6 +53,7 @@ def test_run_refuses_bad_case(tmp_path, capsys, text, key):
     err = one_error_line(capsys, ["run", str(case), "-o", str(out)])
     assert key in err, err
     assert not out.exists() and not Path(str(out) + ".tmp").exists()
+    assert not Path(str(out) + ".work").exists()       # nor a work folder
 
 
 def test_run_refuses_missing_file_and_bad_flags(tmp_path, capsys):

@@ -85,3 +85,61 @@ def test_floor_block_ghosts_mirror_up_into_the_water(make_case):
     z = p.z[idx]
     assert np.unique(np.round(z / DX, 6)).tolist() == [-2.5, -1.5, -0.5]
     assert np.all(vectors[:, 0] == 0.0) and np.allclose(vectors[:, 1], -2.0 * z)
+
+
+def test_no_slip_velocity_extends_a_shear_flow_through_the_face(make_case):
+    # u = gamma z over a periodic floor whose face is z = 0: the corrected interpolation is exact
+    # for a linear field, so the mirror 2 u_wall - u_ghost is the profile itself at the particle
+    gamma = 3.0
+    case = make_case({"name": "shear", "dx": DX, "periodic_x": True,
+                      "boundary": {"model": "mdbc", "velocity": "no_slip"},
+                      "domain": [[0.0, -3 * DX], [L, 1.0]],
+                      "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+                      "fluid": [{"box": [[0.0, 0.0], [L, H]]}],
+                      "walls": [{"block": {"box": [[0.0, -3 * DX], [L, 0.0]]}}]})
+    sim = Simulation.from_case(case)
+    fluid = sim.I[S.KIND] == S.FLUID
+    sim.F[S.U][fluid] = gamma * sim.F[S.Z][fluid]
+    sim.F[S.W][fluid] = 0.5 * gamma * sim.F[S.Z][fluid]
+    evaluate(sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm, zeros())
+    wall = sim.I[S.KIND] == S.WALL
+    z = sim.F[S.Z][wall]
+    err = max(np.abs(sim.F[S.UB][wall] - gamma * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * gamma * z).max())
+    print(f"no-slip mirror of u = gamma z: max error {err:.2e} m/s over {wall.sum()} wall particles "
+          f"(|u_b| up to {gamma * 2.5 * DX:.3f}; tolerance 1e-9)")
+    assert err < 1e-9
+    # the viscous terms see it: a uniform stream over the floor is slowed, with wall velocity not
+    still = Simulation.from_case(case)
+    still.F[S.U][still.I[S.KIND] == S.FLUID] = 1.0
+    evaluate(still.F, still.I, still.cell_start, still.g, still.gi, still.prm, still.iprm, zeros())
+    first = (still.I[S.KIND] == S.FLUID) & (still.F[S.Z] < DX)
+    assert np.all(still.F[S.UB][still.I[S.KIND] == S.WALL] == pytest.approx(-1.0))
+    assert np.all(still.F[S.AX][first] < 0.0)
+
+
+def test_no_slip_needs_mdbc_and_follows_the_boundary_model(make_case):
+    from sphcore.case import CaseError
+    with pytest.raises(CaseError) as err:
+        tank_case(make_case, model="dbc", boundary={"model": "dbc", "velocity": "no_slip"})
+    assert str(err.value) == ("boundary.velocity: no_slip needs the ghost nodes of boundary.model mdbc, "
+                              "not dbc; set boundary.model: mdbc or boundary.velocity: wall")
+    modern = make_case({**_BASE, "scheme": "modern"})
+    assert (modern.boundary.model, modern.boundary.velocity) == ("mdbc", "no_slip")
+    # a case that changes the preset's boundary model takes none of its other boundary keys
+    dbc = make_case({**_BASE, "scheme": "modern", "boundary": {"model": "dbc"}})
+    assert (dbc.boundary.model, dbc.boundary.velocity) == ("dbc", "wall")
+
+
+_BASE = {"name": "s", "dx": DX, "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+         "fluid": [{"box": [[0.0, 0.0], [L, H]]}], "walls": [{"tank": {"box": [[0.0, 0.0], [L, 1.0]]}}]}
+
+
+def test_mdbc_walls_keep_the_ghost_density_through_the_step(make_case):
+    # their d rho/dt is zero: the integrator does not move what mDBC sets (before, the floor under
+    # a dam break's toe showed 1.27 rho0 in the snapshots, integrated from its continuity rate)
+    sim = Simulation.from_case(tank_case(make_case, scheme="modern"))
+    sim.advance(1.0, 20)
+    wall = sim.I[S.KIND] == S.WALL
+    assert np.all(sim.F[S.DRHO][wall] == 0.0)
+    bottom = hydrostatic_density(H + 3 * DX, 1000.0, sim.prm[S.P_B], sim.prm[S.P_GAMMA], 9.81)
+    assert sim.F[S.RHO][wall].min() >= 1000.0 and sim.F[S.RHO][wall].max() <= bottom * (1 + 1e-3)

@@ -113,3 +113,28 @@ def test_a_run_stopped_from_outside_is_resumed_not_recorded():
     from sphcore.study.verification.table import interrupted
     assert all(interrupted(rc) for rc in (3, 130, 143, -9, -15))
     assert not any(interrupted(rc) for rc in (0, 1, 2))
+
+
+def test_a_scheme_with_its_own_wall_position_has_its_own_case_file(tmp_path):
+    from pathlib import Path
+    folder = Path("config/verification")
+    assert schemes.case_file_for_scheme(folder, "poiseuille", "paper") == folder / "poiseuille.yaml"
+    assert schemes.case_file_for_scheme(folder, "poiseuille", "modern") == folder / "poiseuille.modern.yaml"
+    assert schemes.case_file_for_scheme(folder, "still_water", "modern") == folder / "still_water.yaml"
+    # mDBC's wall is the face: the modern channels' faces are the plates z = 0 and L, the paper's
+    # first wall layers are
+    for flow in ("poiseuille", "couette"):
+        paper = parse_case((folder / f"{flow}.yaml").read_text())
+        modern = parse_case(schemes.case_text_for_scheme((folder / f"{flow}.modern.yaml").read_text(), "modern"))
+        assert paper.fluid[0].box[0][1] == pytest.approx(0.5 * paper.dx)
+        assert (modern.fluid[0].box[0][1], modern.fluid[0].box[1][1]) == (0.0, pytest.approx(1e-3))
+        assert (modern.boundary.model, modern.boundary.velocity) == ("mdbc", "no_slip")
+
+
+def test_channel_centre_layers():
+    from sphcore.study.verification.channels import centre_layers
+    dx, L = 0.05, 1.0
+    odd = (np.arange(19) + 1) * dx                     # rows on z = dx .. L - dx: one on L/2
+    assert np.allclose(odd[centre_layers(odd, L, dx)], [0.5])
+    even = (np.arange(20) + 0.5) * dx                  # rows on dx/2 .. L - dx/2: two either side
+    assert np.allclose(even[centre_layers(even, L, dx)], [0.475, 0.525])

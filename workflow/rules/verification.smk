@@ -7,6 +7,7 @@
 import yaml as _vyaml
 
 from sphcore.study import verification as _verification
+from sphcore.study.verification import schemes as _vschemes
 
 VCONFIG = _vyaml.safe_load((Path(workflow.basedir) / "config/verification.yaml").read_text())
 _VBASE = _vyaml.safe_load((Path(workflow.basedir) / VCONFIG["base_study_config"]).read_text())
@@ -33,11 +34,12 @@ wildcard_constraints:
     scheme="|".join(VSCHEMES),
 
 
-# a verification case with one scheme: the file itself for the paper's, else the file without the
-# sections the scheme's preset decides (sphcore.study.verification.schemes)
+# a verification case with one scheme: the file itself for the paper's, else the file (or its
+# <case>.<scheme>.yaml, where the scheme's wall lies elsewhere) without the sections the scheme's
+# preset decides (sphcore.study.verification.schemes)
 rule verify_scheme_case:
     input:
-        case="config/verification/{vcase}.yaml",
+        case=lambda wc: _vschemes.case_file_for_scheme("config/verification", wc.vcase, wc.scheme),
     output:
         case=f"{VS}/cases/{{vcase}}.yaml",
     wildcard_constraints:

@@ -35,6 +35,14 @@ def couette_series(z, t, L, nu, V0, terms=200):
     return u
 
 
+def centre_layers(z, L, dx):
+    """Mask of the particle layer on the centre line z = L/2, or of the two layers either side of
+    it when the channel holds an even number of layers (walls whose face, not their first particle
+    layer, is the plate: mDBC): the particles within dx/4 of the nearest distance to L/2."""
+    d = np.abs(np.asarray(z) - L / 2)
+    return d <= d.min() + 0.25 * dx
+
+
 def channel_rows(run, spec, flow: str) -> list:
     """L2 error of u(z) and the mid-channel speed at the check times, against the series."""
     L, nu, dx = spec["gap_m"], spec["nu"], spec["dx_m"]
@@ -53,12 +61,12 @@ def channel_rows(run, spec, flow: str) -> list:
         f = s["kind"] == 0
         z, u = s["z"][f], s["u"][f]
         l2 = float(np.sqrt(np.mean((u - exact(z, s["t"])) ** 2)) / scale)
-        mid = np.abs(z - L / 2) < 0.5 * dx
+        mid = centre_layers(z, L, dx)
         rows.append(row(flow, f"L2 error of u(z) / u_ref at t = {s['t']:.4f} s", l2, 0.0,
                         tol["l2_over_uref"], "max", "-", f"u_ref = {scale:.3g} m/s"))
         rows.append(row(flow, f"u(L/2) at t = {s['t']:.4f} s", float(u[mid].mean()) / scale,
-                        float(exact(L / 2, s["t"])) / scale, tol["mid_over_uref"], "abs", "u_ref",
-                        "series at the snapshot's time"))
+                        float(exact(z[mid], s["t"]).mean()) / scale, tol["mid_over_uref"], "abs",
+                        "u_ref", "series at the snapshot's time and the same particles"))
     return rows
 
 

@@ -1,6 +1,8 @@
 """The verification suite runs every case with each scheme (sphcore.registry.SCHEME): the paper's
 case file as written, and for another scheme the same file with the sections its preset decides
-taken out, so that the preset (not the paper's explicit choices) applies."""
+taken out, so that the preset (not the paper's explicit choices) applies. Where a scheme puts the
+wall somewhere else (mDBC: at the face, dx/2 beyond the first wall layer; DBC channel cases: on
+that layer), `<case>.<scheme>.yaml` beside the case file holds its geometry and is used instead."""
 
 from __future__ import annotations
 
@@ -24,6 +26,13 @@ def case_text_for_scheme(text: str, scheme: str) -> str:
     data["name"] = f"{data['name']}-{scheme}"
     return f"# {scheme} scheme of a verification case (sphcore.study.verification.schemes)\n" + \
         yaml.safe_dump(data, sort_keys=False)
+
+
+def case_file_for_scheme(folder, case: str, scheme: str) -> Path:
+    """The case file a scheme runs: `<case>.<scheme>.yaml` in `folder` where there is one, else
+    `<case>.yaml`."""
+    own = Path(folder) / f"{case}.{scheme}.yaml"
+    return own if own.exists() else Path(folder) / f"{case}.yaml"
 
 
 def scheme_of(path) -> str:

@@ -91,3 +91,28 @@ def test_transient_poiseuille(make_case):
         assert l2 < 0.03, f"t = {t} s: L2 error of u(z) {l2:.4f} u_max (tolerance 0.03)"
         assert abs(mid_err) < 0.02, f"t = {t} s: u(L/2) off by {mid_err:+.4f} u_max (tolerance 0.02)"
         assert wmax < 0.01, f"t = {t} s: max |w| = {wmax:.2e} u_max (tolerance 0.01)"
+
+
+def test_transient_poiseuille_modern_no_slip(make_case):
+    """The modern scheme (Wendland C2 at h = 1.5 dx, mDBC with the no-slip velocity): its wall is
+    the face, so the faces are the plates (fluid [0, L], 20 rows, two either side of L/2). With the
+    walls' own zero velocity the Wendland kernel gave a steady u(L/2) 3.4 % high (the no-slip plane
+    0.17 dx outside the plates); the mirror holds it within the same 2 % of the paper's test."""
+    inner = [[0.0, 0.0], [10 * DX, L]]
+    sim = Simulation.from_case(make_case({
+        "name": "poiseuille-modern", "scheme": "modern", "dx": DX, "gravity": [FX, 0.0],
+        "rho0": 1000.0, "eos": {"c0": 1e-3}, "viscosity": {"model": "laminar", "nu": NU},
+        "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+        "periodic_x": True, "fluid": [{"box": inner}],
+        "walls": [{"tank": {"box": inner, "layers": 3, "open_top": False}}]}))
+    sim.F[S.RHO][:] = 1000.0
+    for t in [c[0] for c in CHECKS]:
+        sim.advance(t)
+        fl = sim.I[S.KIND] == S.FLUID
+        z, u = sim.F[S.Z][fl], sim.F[S.U][fl]
+        mid = np.abs(np.abs(z - L / 2) - 0.5 * DX) < 0.25 * DX      # the rows at L/2 -+ dx/2
+        l2 = np.sqrt(np.mean((u - series(z, sim.t)) ** 2)) / UMAX
+        mid_err = (u[mid].mean() - series(z[mid], sim.t).mean()) / UMAX
+        print(f"modern, t = {sim.t:.4f} s: L2 error {l2:.4f} u_max, mid-channel error {mid_err:+.4f} u_max")
+        assert l2 < 0.03, f"t = {t} s: L2 error of u(z) {l2:.4f} u_max (tolerance 0.03)"
+        assert abs(mid_err) < 0.02, f"t = {t} s: u(L/2) off by {mid_err:+.4f} u_max (tolerance 0.02)"
