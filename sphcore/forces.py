@@ -25,9 +25,9 @@ from .neighbours import N_SEGMENTS, cell_coords, segment, separation
 from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DIVR,
                     DRHO, FLUID, INFLOW, KIND, NTXX, NTXZ, NTZZ, PRHO2, P_ALPHA, P_B, P_C0, P_CI,
                     P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB,
-                    P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_DIFFUSION, Q_KERNEL, Q_NO_SLIP, Q_SHIFTING,
-                    Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U, UB, VISC_ARTIFICIAL,
-                    VISC_LAMINAR_SPS, W, WB, X, Z)
+                    P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_BOUNDARY_VELOCITY, Q_DIFFUSION, Q_KERNEL,
+                    Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U, UB,
+                    VELOCITY_NO_SLIP, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
 from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
                     convective_dt_term, density_diffusion, hydrostatic_density_difference,
                     laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
@@ -56,7 +56,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     sps = iprm[Q_VISC] == VISC_LAMINAR_SPS
     diffusion = iprm[Q_DIFFUSION]
     shifting = iprm[Q_SHIFTING] != SHIFTING_NONE
-    no_slip = iprm[Q_NO_SLIP] != 0
+    no_slip = iprm[Q_BOUNDARY_VELOCITY] == VELOCITY_NO_SLIP
     mdbc = iprm[Q_BOUNDARY] == BOUNDARY_MDBC
     ddt = prm[P_DELTA] * h * c0
     rho0, b, gamma = prm[P_RHO0], prm[P_B], prm[P_GAMMA]

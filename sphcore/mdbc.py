@@ -29,8 +29,8 @@ from numba import njit, prange
 
 from .kernels import kernel_f, kernel_w
 from .neighbours import G_LX, G_LZ, G_X0, G_Z0, GI_PX, GI_PZ, N_SEGMENTS, cell_xz, segment, separation
-from .state import (BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0, Q_KERNEL, Q_NO_SLIP,
-                    RHO, U, UB, W, WALL, WB, X, Z)
+from .state import (BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0,
+                    Q_BOUNDARY_VELOCITY, Q_KERNEL, RHO, U, UB, VELOCITY_NO_SLIP, W, WALL, WB, X, Z)
 
 # |det A| of the dimensionless system (about 1 with a full kernel support), as DualSPHysics
 MDBC_DET_MIN = 1e-3
@@ -54,7 +54,7 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
     h2x4 = 4.0 * h * h
     x, z, rho, vel_u, vel_w = F[X], F[Z], F[RHO], F[U], F[W]
     kind = I[KIND]
-    no_slip = iprm[Q_NO_SLIP] != 0
+    no_slip = iprm[Q_BOUNDARY_VELOCITY] == VELOCITY_NO_SLIP
     for i in prange(n):
         if kind[i] != WALL and kind[i] != BODY:
             continue

@@ -7,8 +7,8 @@ take these two arrays and read rows by the constant indices below.
 
 import numpy as np
 
-from .registry import (BOUNDARY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR, PARTICLE_KIND, SHIFTING,
-                       VISCOSITY)
+from .registry import (BOUNDARY, BOUNDARY_VELOCITY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR,
+                       PARTICLE_KIND, SHIFTING, VISCOSITY)
 
 # float rows: state at the current stage, state at t^n (symplectic), rates, stresses
 X, Z, U, W, RHO = 0, 1, 2, 3, 4
@@ -53,7 +53,7 @@ def allocate(n):
 N_PRM = 21
 # integer parameter vector iprm
 (Q_KERNEL, Q_VISC, Q_FILTER, Q_FILTER_EVERY, Q_DIFFUSION, Q_BOUNDARY, Q_SHIFTING,
- Q_INTEGRATOR, Q_NO_SLIP) = range(9)
+ Q_INTEGRATOR, Q_BOUNDARY_VELOCITY) = range(9)
 N_IPRM = 9
 # option codes (registry), as compile-time constants of the kernels
 VISC_LAMINAR_SPS, VISC_ARTIFICIAL = VISCOSITY.code("laminar_sps"), VISCOSITY.code("artificial")
@@ -61,6 +61,7 @@ FILTER_NONE, FILTER_MLS = DENSITY_FILTER.code("none"), DENSITY_FILTER.code("mls"
 DIFFUSION_NONE = DENSITY_DIFFUSION.code("none")
 DIFFUSION_FOURTAKAS = DENSITY_DIFFUSION.code("fourtakas")
 BOUNDARY_MDBC = BOUNDARY.code("mdbc")
+VELOCITY_NO_SLIP = BOUNDARY_VELOCITY.code("no_slip")
 SHIFTING_NONE = SHIFTING.code("none")
 INTEGRATOR_LEAPFROG = INTEGRATOR.code("leapfrog")
 
