@@ -20,6 +20,7 @@ import pytest
 
 from sphcore import state as S
 from sphcore.solver import Simulation
+from sphcore.study.verification.channels import centre_layers
 
 L, NU, FX, N = 1e-3, 1e-6, 2e-4, 20
 DX = L / N
@@ -110,7 +111,7 @@ def test_transient_poiseuille_modern_no_slip(make_case):
         sim.advance(t)
         fl = sim.I[S.KIND] == S.FLUID
         z, u = sim.F[S.Z][fl], sim.F[S.U][fl]
-        mid = np.abs(np.abs(z - L / 2) - 0.5 * DX) < 0.25 * DX      # the rows at L/2 -+ dx/2
+        mid = centre_layers(z, L, DX)                          # the rows at L/2 -+ dx/2
         l2 = np.sqrt(np.mean((u - series(z, sim.t)) ** 2)) / UMAX
         mid_err = (u[mid].mean() - series(z[mid], sim.t).mean()) / UMAX
         print(f"modern, t = {sim.t:.4f} s: L2 error {l2:.4f} u_max, mid-channel error {mid_err:+.4f} u_max")
