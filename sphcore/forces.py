@@ -4,8 +4,8 @@ For a fluid particle i, over neighbours j within 2h (all kinds): continuity (pap
 (Eq. 7), laminar viscosity (Lo & Shao 2002) or artificial viscosity (Monaghan 1992), the SPS stress
 (Dalrymple & Rogers 2006, Eq. 16) with the velocity gradient for the next stress (lagged one
 evaluation, as SPHysics), and optional density diffusion over fluid neighbours (delta-SPH).
-With the mDBC no-slip velocity (`boundary.velocity: no_slip`, sphcore.mdbc) a wall or body
-particle enters the viscous terms (laminar viscosity, the velocity gradient of the SPS stress)
+With the mDBC no-slip or free-slip velocity (`boundary.velocity: no_slip | free_slip`,
+sphcore.mdbc) a wall or body particle enters the viscous terms (laminar viscosity, the velocity gradient of the SPS stress)
 with its mirrored velocity UB, WB; continuity and artificial viscosity keep its own velocity.
 A boundary particle (dynamic boundary condition, Dalrymple & Knio 2001) gathers d rho/dt and the
 fluid's force on it (pressure, viscosity, the fluid's SPS stress) over fluid neighbours only, a
@@ -27,7 +27,7 @@ from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUS
                     P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB,
                     P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_BOUNDARY_VELOCITY, Q_DIFFUSION, Q_KERNEL,
                     Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U, UB,
-                    VELOCITY_NO_SLIP, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
+                    VELOCITY_WALL, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
 from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
                     convective_dt_term, density_diffusion, hydrostatic_density_difference,
                     laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
@@ -56,7 +56,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     sps = iprm[Q_VISC] == VISC_LAMINAR_SPS
     diffusion = iprm[Q_DIFFUSION]
     shifting = iprm[Q_SHIFTING] != SHIFTING_NONE
-    no_slip = iprm[Q_BOUNDARY_VELOCITY] == VELOCITY_NO_SLIP
+    mirrored = iprm[Q_BOUNDARY_VELOCITY] != VELOCITY_WALL  # UB, WB set by sphcore.mdbc
     mdbc = iprm[Q_BOUNDARY] == BOUNDARY_MDBC
     ddt = prm[P_DELTA] * h * c0
     rho0, b, gamma = prm[P_RHO0], prm[P_B], prm[P_GAMMA]
@@ -76,7 +76,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
         txxi, txzi, tzzi = txx[i] * inv_rhoi, txz[i] * inv_rhoi, tzz[i] * inv_rhoi
         fluid_i = kind[i] == FLUID
         solid_i = kind[i] < INFLOW and not fluid_i  # a wall or body particle
-        uvi, wvi = (ub[i], wb[i]) if no_slip and solid_i else (ui, wi)
+        uvi, wvi = (ub[i], wb[i]) if mirrored and solid_i else (ui, wi)
         cx, cz = cell_coords(cell[i], gi)
         ax = az = drho = cvmax = 0.0
         dudx = dudz = dwdx = dwdz = 0.0
@@ -97,7 +97,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 inv_re = 1.0 / (r2 + eta2)
                 udotr = du * dx + dw * dz
                 duv, dwv = du, dw  # the velocity difference of the viscous terms
-                if no_slip and not (fluid_i and fluid_j):
+                if mirrored and not (fluid_i and fluid_j):
                     solid_j = not fluid_j and kind[j] < INFLOW
                     duv = uvi - (ub[j] if solid_j else u[j])
                     dwv = wvi - (wb[j] if solid_j else w[j])

@@ -21,6 +21,12 @@ fallback), so that the velocity interpolated across the wall face equals the wal
 Fox & Zhu 1997, whose boundary particles take the fluid velocity extrapolated through the wall; the
 no-slip mode of DualSPHysics 5.4's mDBC mirrors the ghost velocity in this way). Exact for a
 linear shear; without fluid near the node, u_b = u_wall.
+
+Free slip (`boundary.velocity: free_slip`): the node's velocity relative to the wall keeps its
+tangential part and reverses its normal part, u_b = u_wall + v - 2 (v . n) n / |n|^2 with
+v = u_g - u_wall: the velocity difference across the face has no tangential part (no shear
+stress, the limit of a boundary layer much thinner than dx) and its normal part is the no-slip
+mirror's (the free-slip mode of DualSPHysics 5.4's mDBC).
 """
 
 import math
@@ -30,7 +36,8 @@ from numba import njit, prange
 from .kernels import kernel_f, kernel_w
 from .neighbours import G_LX, G_LZ, G_X0, G_Z0, GI_PX, GI_PZ, N_SEGMENTS, cell_xz, segment, separation
 from .state import (BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0,
-                    Q_BOUNDARY_VELOCITY, Q_KERNEL, RHO, U, UB, VELOCITY_NO_SLIP, W, WALL, WB, X, Z)
+                    Q_BOUNDARY_VELOCITY, Q_KERNEL, RHO, U, UB, VELOCITY_FREE_SLIP, VELOCITY_NO_SLIP,
+                    W, WALL, WB, X, Z)
 
 # |det A| of the dimensionless system (about 1 with a full kernel support), as DualSPHysics
 MDBC_DET_MIN = 1e-3
@@ -46,8 +53,8 @@ def _wrap(v, lo, length, periodic):
 
 @njit(cache=True, parallel=True)
 def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
-    """Set every wall and body particle's density from its ghost node, and with no-slip its
-    viscous velocity UB, WB (module docstring); open-boundary buffers set their own
+    """Set every wall and body particle's density from its ghost node, and with no-slip or free
+    slip its viscous velocity UB, WB (module docstring); open-boundary buffers set their own
     (sphcore.openbc). Without fastmath: with it, a run that compiled this kernel and one that
     loaded it from numba's cache differed in the last bits (tests/core/test_reproducible.py)."""
     n = F.shape[1]
@@ -55,7 +62,7 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
     h2x4 = 4.0 * h * h
     x, z, rho, vel_u, vel_w = F[X], F[Z], F[RHO], F[U], F[W]
     kind = I[KIND]
-    no_slip = iprm[Q_BOUNDARY_VELOCITY] == VELOCITY_NO_SLIP
+    velocity = iprm[Q_BOUNDARY_VELOCITY]
     for i in prange(n):
         if kind[i] != WALL and kind[i] != BODY:
             continue
@@ -116,6 +123,11 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
         else:
             value = rho0
         rho[i] = max(value, rho0)
-        if no_slip:
+        if velocity == VELOCITY_NO_SLIP:
             F[UB, i] = 2.0 * vel_u[i] - ug
             F[WB, i] = 2.0 * vel_w[i] - wg
+        elif velocity == VELOCITY_FREE_SLIP:
+            vu, vw = ug - vel_u[i], wg - vel_w[i]
+            vn = 2.0 * (vu * nx + vw * nz) / (nx * nx + nz * nz)
+            F[UB, i] = vel_u[i] + vu - vn * nx
+            F[WB, i] = vel_w[i] + vw - vn * nz

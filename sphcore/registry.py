@@ -91,6 +91,10 @@ BOUNDARY_VELOCITY = Choice(
     Option("no_slip", 1, "mDBC no-slip: in the viscous terms a wall or body particle takes "
                          "2 v_wall - v_ghost, the fluid velocity interpolated at its ghost node "
                          "mirrored (Morris et al. 1997; the no-slip mode of DualSPHysics 5.4's mDBC)"),
+    Option("free_slip", 2, "mDBC free slip: in the viscous terms a wall or body particle takes the "
+                           "ghost node's velocity relative to the wall with its normal part reversed "
+                           "(no shear at the face, no flow through it; the free-slip mode of "
+                           "DualSPHysics 5.4's mDBC): for a boundary layer too thin to resolve"),
 )
 
 SHIFTING = Choice(

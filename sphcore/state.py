@@ -61,7 +61,8 @@ FILTER_NONE, FILTER_MLS = DENSITY_FILTER.code("none"), DENSITY_FILTER.code("mls"
 DIFFUSION_NONE = DENSITY_DIFFUSION.code("none")
 DIFFUSION_FOURTAKAS = DENSITY_DIFFUSION.code("fourtakas")
 BOUNDARY_MDBC = BOUNDARY.code("mdbc")
-VELOCITY_NO_SLIP = BOUNDARY_VELOCITY.code("no_slip")
+VELOCITY_WALL, VELOCITY_NO_SLIP, VELOCITY_FREE_SLIP = (BOUNDARY_VELOCITY.code(k) for k in
+                                                       ("wall", "no_slip", "free_slip"))
 SHIFTING_NONE, SHIFTING_LIND = SHIFTING.code("none"), SHIFTING.code("lind")
 INTEGRATOR_LEAPFROG = INTEGRATOR.code("leapfrog")
 

@@ -32,9 +32,10 @@ def check_case(case: Case) -> None:
 
 
 def _check_boundary(case: Case) -> None:
-    """The no-slip velocity is mirrored from the mDBC ghost node: DBC has none."""
-    if case.boundary.velocity == "no_slip" and case.boundary.model != "mdbc":
-        raise CaseError("boundary.velocity", f"no_slip needs the ghost nodes of boundary.model mdbc, "
+    """The no-slip and free-slip velocities are mirrored from the mDBC ghost node: DBC has none."""
+    velocity = case.boundary.velocity
+    if velocity != "wall" and case.boundary.model != "mdbc":
+        raise CaseError("boundary.velocity", f"{velocity} needs the ghost nodes of boundary.model mdbc, "
                         f"not {case.boundary.model}", "set boundary.model: mdbc or boundary.velocity: wall")
 
 

@@ -83,7 +83,8 @@ class DensityDiffusion:
 @dataclass(frozen=True)
 class Boundary:
     """Boundary model of walls and bodies: dbc (the paper's) or mdbc; the velocity they show the
-    viscous terms: their own (wall) or the mDBC no-slip mirror (no_slip, needs mdbc)."""
+    viscous terms: their own (wall) or an mDBC mirror of the ghost velocity (no_slip or
+    free_slip, needs mdbc)."""
 
     model: str = BOUNDARY.default
     velocity: str = BOUNDARY_VELOCITY.default

@@ -117,6 +117,39 @@ def test_no_slip_velocity_extends_a_shear_flow_through_the_face(make_case):
     assert np.all(still.F[S.AX][first] < 0.0)
 
 
+def test_free_slip_velocity_keeps_the_tangential_part_and_mirrors_the_normal(make_case):
+    # u = gamma z, w = gamma z / 2 over a periodic floor (face z = 0, wall at rest): the ghost at
+    # -z carries (-gamma z, -gamma z / 2); free slip keeps u and reverses w
+    gamma = 3.0
+    floor = {"name": "shear", "dx": DX, "periodic_x": True, "domain": [[0.0, -3 * DX], [L, 1.0]],
+             "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+             "fluid": [{"box": [[0.0, 0.0], [L, H]]}],
+             "walls": [{"block": {"box": [[0.0, -3 * DX], [L, 0.0]]}}]}
+    sim = Simulation.from_case(make_case({**floor, "boundary": {"model": "mdbc",
+                                                                  "velocity": "free_slip"}}))
+    fluid = sim.I[S.KIND] == S.FLUID
+    sim.F[S.U][fluid] = gamma * sim.F[S.Z][fluid]
+    sim.F[S.W][fluid] = 0.5 * gamma * sim.F[S.Z][fluid]
+    evaluate(sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm, zeros())
+    wall = sim.I[S.KIND] == S.WALL
+    z = sim.F[S.Z][wall]
+    err = max(np.abs(sim.F[S.UB][wall] + gamma * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * gamma * z).max())
+    print(f"free-slip mirror of (gamma z, gamma z / 2): max error {err:.2e} m/s (tolerance 1e-9)")
+    assert err < 1e-9
+    # a uniform stream over the floor feels no viscous drag: its first row's acceleration is
+    # that of the same water at rest (pressure only); with no-slip it is slowed
+    def first_row_ax(u, velocity):
+        s = Simulation.from_case(make_case({**floor, "boundary": {"model": "mdbc",
+                                                                    "velocity": velocity}}))
+        s.F[S.U][s.I[S.KIND] == S.FLUID] = u
+        evaluate(s.F, s.I, s.cell_start, s.g, s.gi, s.prm, s.iprm, zeros())
+        first = (s.I[S.KIND] == S.FLUID) & (s.F[S.Z] < DX)
+        return s.F[S.AX][first]
+    rest = first_row_ax(0.0, "free_slip")
+    assert np.allclose(first_row_ax(1.0, "free_slip"), rest, rtol=0.0, atol=1e-12)
+    assert np.all(first_row_ax(1.0, "no_slip") < rest - 1e-6)
+
+
 def test_no_slip_needs_mdbc_and_follows_the_boundary_model(make_case):
     from sphcore.case import CaseError
     with pytest.raises(CaseError) as err:

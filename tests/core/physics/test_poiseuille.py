@@ -117,3 +117,27 @@ def test_transient_poiseuille_modern_no_slip(make_case):
         print(f"modern, t = {sim.t:.4f} s: L2 error {l2:.4f} u_max, mid-channel error {mid_err:+.4f} u_max")
         assert l2 < 0.03, f"t = {t} s: L2 error of u(z) {l2:.4f} u_max (tolerance 0.03)"
         assert abs(mid_err) < 0.02, f"t = {t} s: u(L/2) off by {mid_err:+.4f} u_max (tolerance 0.02)"
+
+
+def test_free_slip_plates_leave_a_plug_that_accelerates_freely(make_case):
+    """mDBC free slip (`boundary.velocity: free_slip`): the plates exert no shear, so the body
+    force accelerates the whole channel as a plug, u = F t exactly (between no-slip plates the
+    centre speed at t = 0.225 s is 0.49 F t, the series above). Measured: 4e-9 F t at 0.225 s."""
+    inner = [[0.0, 0.0], [10 * DX, L]]
+    sim = Simulation.from_case(make_case({
+        "name": "plug", "scheme": "modern", "dx": DX, "gravity": [FX, 0.0],
+        "boundary": {"model": "mdbc", "velocity": "free_slip"},
+        "rho0": 1000.0, "eos": {"c0": 1e-3}, "viscosity": {"model": "laminar", "nu": NU},
+        "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+        "periodic_x": True, "fluid": [{"box": inner}],
+        "walls": [{"tank": {"box": inner, "layers": 3, "open_top": False}}]}))
+    sim.F[S.RHO][:] = 1000.0
+    for t in [c[0] for c in CHECKS[:4]]:
+        sim.advance(t)
+        fl = sim.I[S.KIND] == S.FLUID
+        plug = FX * sim.t
+        err = np.abs(sim.F[S.U][fl] - plug).max() / plug
+        wmax = np.abs(sim.F[S.W][fl]).max() / plug
+        print(f"free slip, t = {sim.t:.4f} s: max |u - F t| {err:.2e} F t, max |w| {wmax:.1e} F t")
+        assert err < 1e-3, f"t = {t} s: the plug is sheared by {err:.2e} F t (tolerance 1e-3)"
+        assert wmax < 1e-3, f"t = {t} s: max |w| = {wmax:.2e} F t (tolerance 1e-3)"
