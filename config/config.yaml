@@ -36,6 +36,9 @@ physics:               # the paper's model (sections 3-4); names as in the sphco
   density_filter: {model: mls, every: 30}                            # MLS (Eq. 12-13)
   density_diffusion: {model: none}
   boundary_layers: 3   # wall and body layers: a full 2h kernel support at h = 1.3 dx
+  # scheme: modern     # paper (the default: this section) | modern (its preset replaces kernel,
+  #                    # h_over_dx, filter, diffusion, walls, shifting, integrator)
+  # shifting: {model: none}  # optional: replaces the scheme's shifting
 
 probes:
   spacing_over_dx: 1.5      # surface columns every 1.5 dx (the gauge resolves ~dx anyway)

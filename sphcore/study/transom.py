@@ -313,12 +313,15 @@ def case_document(plan: CasePlan, spec: dict) -> dict:
     """The sphcore case file (docs/interfaces.md) of a plan, as a YAML-ready mapping.
 
     physics.scheme (default paper) is written to the case, and the sections its preset sets
-    (registry.SCHEME_PRESETS) replace the config's: the scheme decides them.
+    (registry.SCHEME_PRESETS) replace the config's: the scheme decides them. The optional
+    physics.shifting replaces the scheme's shifting, as a case file's own section replaces its
+    preset's.
     """
     phys = spec["physics"]
     scheme = phys.get("scheme", SCHEME.default)
     numerics = {"density_filter": dict(phys["density_filter"]),
-                "density_diffusion": dict(phys["density_diffusion"]), **SCHEME_PRESETS[scheme]}
+                "density_diffusion": dict(phys["density_diffusion"]), **SCHEME_PRESETS[scheme],
+                **({"shifting": dict(phys["shifting"])} if "shifting" in phys else {})}
     g = float(spec["gravity_m_per_s2"])
     layers = int(phys["boundary_layers"])
     x_aft, x_bow = plan.x_transom0_m, plan.x_transom0_m - plan.body_length_m

@@ -354,3 +354,25 @@ def test_flume_share_of_the_towed_particle_steps(config, bound):
     assert (table.flume_particles < table.towed_particles).all()
     fast = table.loc[["FrT2.50", "FrT3.50"]]
     assert (fast.flume_over_towed < bound).all() and (fast.flume_over_towed > 0.4).all()
+
+
+def test_config_shifting_replaces_the_schemes(quick, tmp_path):
+    from sphcore.case import load_case
+    from sphcore.study.config import schema_errors
+    config = copy.deepcopy(quick)
+    config["physics"]["scheme"] = "modern"
+    preset = transom.case_document(*_plan_and_spec(config))
+    assert preset["shifting"] == {"model": "fickian", "coefficient": 2.0}
+    config["physics"]["shifting"] = {"model": "none"}
+    assert schema_errors(config) == []
+    plan, spec = _plan_and_spec(config)
+    transom.write_case(spec, tmp_path / "c.yaml", tmp_path / "c.plan.json")
+    case = load_case(tmp_path / "c.yaml")
+    assert (case.shifting.model, case.boundary.model, case.kernel) == ("none", "mdbc", "wendland_c2")
+    config["physics"]["shifting"] = {"model": "skillen"}
+    assert [k for k, _ in schema_errors(config)] == ["physics.shifting.model"]
+
+
+def _plan_and_spec(config):
+    spec = transom.study_cases(config)["FrT2.50"]
+    return transom.plan_case(spec), spec

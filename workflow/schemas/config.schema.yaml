@@ -102,6 +102,14 @@ properties:
           model: {enum: [none, molteni, fourtakas]}
           delta: {$ref: "#/$defs/positive"}
       boundary_layers: {type: integer, minimum: 1, maximum: 10}
+      shifting:
+        type: object
+        additionalProperties: false
+        required: [model]
+        description: "optional: replaces the scheme's shifting (as a case file's own section replaces its preset's), e.g. {model: none} with scheme modern"
+        properties:
+          model: {enum: [none, fickian, lind]}
+          coefficient: {$ref: "#/$defs/positive"}
       scheme:
         enum: [paper, modern]
         default: paper
