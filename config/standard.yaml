@@ -54,6 +54,8 @@ analysis:                   # sphcore.study.metrics, over the settled window
   stationarity_min_valid: 0.9 # ... that read water in >= 90% of the samples (a line through a
                             # few samples extrapolates to any drift)
   noise_floor_factor: 2.0   # max RMS below 2x the still-water floor: "below noise floor"
+  max_bottom_cavity_over_T: 0.5 # "hull-bottom cavity": the gap under the bottom varies
+                            # along it by > T/2 (the flow left the bow corner)
 
 noise_floor:                # still-water run per resolution (same dx, gauge, samples): the gauge's
                             # RMS without a wake (sphcore.study.transom.still_cases)

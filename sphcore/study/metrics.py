@@ -267,6 +267,15 @@ def _flag(value: bool | None, text: str) -> list[str]:
     return [text] if value else []
 
 
+def bottom_cavity(gaps) -> float:
+    """Depth [m] of a cavity under the hull's bottom: the largest minus the smallest of the
+    window's mean gaps beneath it (sphcore.study.surface.bottom_gaps), so that the gap an
+    attached flow leaves, the same along the bottom, cancels; NaN without two measured gaps."""
+    g = np.array([math.nan if v is None else v for v in (gaps or [])], dtype=float)
+    g = g[np.isfinite(g)]
+    return float(g.max() - g.min()) if g.size >= 2 else math.nan
+
+
 def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float = math.nan) -> dict:
     """One row of the metrics table (units in the names) from a case's extracted tables.
 
@@ -274,7 +283,8 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     sphcore.study.surface; ``run`` its run.json; ``analysis`` the config's analysis section;
     ``floor_m`` the gauge's noise floor at the case's resolution (:func:`noise_floor`). The
     column ``flags`` lists, separated by "; ", what limits the row: non-stationary window, max
-    RMS below the noise floor, window below its targets, the fore wall's reflection inside it.
+    RMS below the noise floor, window below its targets, the fore wall's reflection inside it,
+    a cavity under the hull's bottom (:func:`bottom_cavity`).
     """
     from sphcore.study.cost import window_flags
 
@@ -297,8 +307,10 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     wet = transom_is_wet(first, T, analysis["wet_tolerance_over_dx"] * dx)
     in_window = force["in_window"].astype(bool).to_numpy()
     window = window_flags(plan, analysis)
+    cavity = bottom_cavity(run.get("bottom_gap_m"))
     flags = (_flag(stat["stationary"] is False, "non-stationary")
-             + _flag(below, "below noise floor") + ([window] if window else []))
+             + _flag(below, "below noise floor") + ([window] if window else [])
+             + _flag(cavity > analysis["max_bottom_cavity_over_T"] * T, "hull-bottom cavity"))
     drag = mean_drag(force["t_s"], force["fx_N_per_m"], in_window)
     lift = mean_lift(force["fz_N_per_m"], in_window)
     return {
@@ -322,6 +334,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "noise_floor_cm": floor_m * 100.0, "noise_floor_over_T": floor_m / T,
         "below_noise_floor": {True: "yes", False: "no", None: "unknown"}[below],
         "flags": "; ".join(flags),
+        "bottom_cavity_m": cavity, "bottom_cavity_over_T": cavity / T,
         "first_crest_zeta_m": crest["crest_zeta"],
         "first_crest_over_T": crest["crest_zeta"] / T,
         "first_crest_xi_m": crest["crest_xi"],

@@ -10,7 +10,9 @@ the still-water line, Z_FS - Z_T = surface above the transom's lower edge, as th
 * force.csv          t_s, fx_N_per_m, fz_N_per_m, drag_N_per_m, in_window
 * snapshot.csv       one particle snapshot in the window, near the body: t_s, xi_m, z_minus_z_t_m,
                      u_m_per_s, w_m_per_s, speed_m_per_s, kind
-* run.json           the result's /meta (without the case text) and the snapshot time
+* run.json           the result's /meta (without the case text), the snapshot time and
+                     bottom_gap_m: the window's mean gap under the body's bottom, per tenth of
+                     its length from the bow (:func:`bottom_gaps`)
 """
 
 from __future__ import annotations
@@ -22,10 +24,13 @@ import numpy as np
 import pandas as pd
 
 from sphcore.io import open_result
+from sphcore.registry import PARTICLE_KIND
 from sphcore.study import metrics
 from sphcore.study.transom import FORCE_PROBE, SURFACE_PROBE, CasePlan
 
 OUTPUTS = ("mean_profile", "timeseries", "profiles", "force", "snapshot", "run")
+BODY, FLUID = PARTICLE_KIND.code("body"), PARTICLE_KIND.code("fluid")
+BOTTOM_SECTIONS = 10
 
 
 def _attr(v):
@@ -61,6 +66,35 @@ def transom_x(result: dict, t: float) -> float:
     """x of the transom at time t, from the gauge's absolute positions (it rides with the body)."""
     origin = result["x_abs"][:, 0] - result["xi"][0]
     return float(np.interp(t, result["t"], origin))
+
+
+def bottom_gaps(snap: dict, x_transom: float, still_z: float, sections: int = BOTTOM_SECTIONS):
+    """Gap [m] between the body's lowest particles and the highest fluid particle beneath them,
+    in each of `sections` equal lengths of the body from the bow to the transom; NaN where that
+    length of the body lies above still water (a trimmed bow) or has no fluid beneath.
+
+    An attached flow leaves about 1 dx (mDBC) or 2 dx (DBC: its gap of about h) between the
+    particle rows; a cavity under the bottom shows as a larger gap (a single-phase model has no
+    air, so a void under a 2D hull is at the atmosphere's pressure and nothing holds it closed).
+    """
+    body, fluid = snap["kind"] == BODY, snap["kind"] == FLUID
+    xb, zb = snap["x"][body], snap["z"][body]
+    if xb.size == 0:
+        return np.full(sections, np.nan)
+    far = xb.min() if abs(xb.min() - x_transom) > abs(xb.max() - x_transom) else xb.max()
+    edges = np.linspace(far, x_transom, sections + 1)
+    gaps = np.full(sections, np.nan)
+    xf, zf = snap["x"][fluid], snap["z"][fluid]
+    for k in range(sections):
+        lo, hi = sorted((edges[k], edges[k + 1]))
+        sec = (xb >= lo) & (xb <= hi)
+        if not sec.any() or zb[sec].min() >= still_z:
+            continue
+        bottom = zb[sec].min()
+        under = (xf >= lo) & (xf <= hi) & (zf < bottom)
+        if under.any():
+            gaps[k] = bottom - zf[under].max()
+    return gaps
 
 
 def pick_snapshot(times: dict, start: float, end: float) -> str:
@@ -116,6 +150,14 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) ->
                   "speed_m_per_s": speed[keep], "kind": snap["kind"][keep]}
                  ).to_csv(out["snapshot"], index=False)
 
+    inside = [n for n, tn in res["snapshot_times"].items()
+              if plan.window_start_s - 1e-9 <= tn <= plan.end_s + 1e-9] or [name]
+    gaps = np.array([bottom_gaps(read_snapshot(run_path, n), transom_x(res, res["snapshot_times"][n]),
+                                 still) for n in inside])
+    finite = np.isfinite(gaps)
+    mean_gap = np.where(finite.any(axis=0), np.where(finite, gaps, 0.0).sum(axis=0)
+                        / np.maximum(finite.sum(axis=0), 1), np.nan)
     info = dict(res["meta"], snapshot=name, snapshot_t_s=ts, samples=int(nt),
-                window_samples=int(mask.sum()))
+                window_samples=int(mask.sum()),
+                bottom_gap_m=[None if not np.isfinite(v) else float(v) for v in mean_gap])
     Path(out["run"]).write_text(json.dumps(info, indent=1, default=str) + "\n")

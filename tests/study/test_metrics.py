@@ -213,3 +213,24 @@ def test_transom_dry_fraction():
     assert metrics.transom_dry_fraction(-0.25 * T, T) == pytest.approx(0.25)
     assert metrics.transom_dry_fraction(0.1 * T, T) == 0.0     # above still water: wet
     assert math.isnan(metrics.transom_dry_fraction(math.nan, T))
+
+
+def test_bottom_gaps_find_a_cavity_under_the_hull():
+    from sphcore.study.metrics import bottom_cavity
+    from sphcore.study.surface import BODY, FLUID, bottom_gaps
+    dx, zb, still = 0.01, 0.6, 0.65
+    xb = np.arange(0.0, 1.0, dx)                       # the hull's bottom row, transom at x = 1
+    xf = np.arange(0.0, 1.0, dx)
+    attached = np.full(xf.size, zb - dx)               # one spacing under the bottom everywhere
+    cavity = np.where(xf < 0.6, zb - dx - 0.1 * np.sin(np.pi * xf / 0.6), zb - dx)
+    # each tenth reads its highest fluid particle: the deepest tenths, 0.2-0.4 m, read 0.1 sin(pi/3)
+    for zf, depth in ((attached, 0.0), (cavity, 0.1 * np.sin(np.pi / 3))):
+        snap = {"x": np.concatenate([xb, xf]), "z": np.concatenate([np.full(xb.size, zb), zf]),
+                "kind": np.concatenate([np.full(xb.size, BODY), np.full(xf.size, FLUID)])}
+        gaps = bottom_gaps(snap, 1.0, still)
+        assert gaps.shape == (10,) and np.all(gaps >= dx - 1e-12)
+        assert bottom_cavity(list(gaps)) == pytest.approx(depth, abs=1e-3)
+    # a bow above still water (a trimmed body) is not measured; fewer than two gaps: NaN
+    snap["z"][: xb.size] = np.where(xb < 0.5, still + 0.01, zb)
+    assert np.all(np.isnan(bottom_gaps(snap, 1.0, still)[:4]))
+    assert math.isnan(bottom_cavity([None, 0.02]))

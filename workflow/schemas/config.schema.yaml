@@ -146,6 +146,8 @@ properties:
                                description: "stationarity: test columns with at least this fraction of samples on water"}
       noise_floor_factor: {type: number, minimum: 1,
                            description: "max RMS below this x the still-water floor: 'below noise floor'"}
+      max_bottom_cavity_over_T: {$ref: "#/$defs/positive", default: 0.5,
+                                 description: "flag 'hull-bottom cavity' where the gap under the hull's bottom varies along it by more than this x T (the flow has left the bottom)"}
 
   noise_floor:
     type: object
