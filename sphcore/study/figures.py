@@ -50,6 +50,18 @@ def _mark(ax, x, y, m, column, value, **style):
         ax.plot(sel[x], sel[y], ls="none", **style)
 
 
+CAVITY = "hull-bottom cavity"
+
+
+def _mark_cavity(ax, x, y, m):
+    """Overlay the cases flagged "hull-bottom cavity": the flow left the bow, the wake is the
+    reattachment of a cavity under the bottom (sphcore.study.metrics.bottom_cavity)."""
+    if "flags" in m:
+        m = m.assign(cavity=m["flags"].fillna("").astype(str).str.contains(CAVITY))
+        _mark(ax, x, y, m, "cavity", True, marker="s", ms=12, mfc="none", mec="m",
+              label=f"{CAVITY}: the flow left the bow corner")
+
+
 def _error_bars(ax, m, inputs, name, scale=1.0, **style):
     """Asymmetric error bars from the bootstrap table (inputs["uncertainty"]), if given: the
     percentile interval of `name` per case, scaled like the plotted values."""
@@ -99,6 +111,7 @@ def max_rms(inputs, params):
           mec="r", label="below noise floor")
     _mark(ax, "Fr_T", "max_rms_cm", m, "stationary", "no", marker="x", ms=10, color="r",
           label="non-stationary window (drift > RMS/2)")
+    _mark_cavity(ax, "Fr_T", "max_rms_cm", m)
     ax.set_xlabel("draft Froude number Fr_T = U/√(gT) [-]")
     ax.set_ylabel("max RMS of the free surface [cm]")
     sec = ax.secondary_yaxis("right", functions=(lambda y: y / (100 * T), lambda y: y * 100 * T))
@@ -118,6 +131,7 @@ def wave_slope(inputs, params):
     _error_bars(ax, m, inputs, "wave_slope", color="C0")
     _mark(ax, "Fr_T", "wave_slope", m, "stationary", "no", marker="x", ms=10, color="r",
           label="non-stationary window (drift > RMS/2)")
+    _mark_cavity(ax, "Fr_T", "wave_slope", m)
     fr = np.linspace(max(0.3, m.Fr_T.min() * 0.8), m.Fr_T.max() * 1.1, 200)
     ax.plot(fr, 1.0 / (math.pi * fr**2), "k--", label=f"{LINEAR}: S = 1/(π Fr_T²)")
     ax.axhline(STOKES_LIMIT, color="r", ls=":", label="steepest Stokes wave 0.142 (Michell 1893)")
@@ -210,6 +224,7 @@ def transom_dry_fraction(inputs, params):
     ax.plot(m.Fr_T, m.transom_dry_fraction, "o-", label="SPH: 1 − (mean surface 1 dx behind − Z_T)/T")
     _mark(ax, "Fr_T", "transom_dry_fraction", m, "stationary", "no", marker="x", ms=10, color="r",
           label="non-stationary window (drift > RMS/2)")
+    _mark_cavity(ax, "Fr_T", "transom_dry_fraction", m)
     fr = np.linspace(max(0.2, m.Fr_T.min() * 0.8), m.Fr_T.max() * 1.1, 200)
     re = savitsky.transom_reynolds(T, nu, g)
     ax.plot(fr, savitsky.doctors_dry_fraction(fr, beam / T, re), "k--",
