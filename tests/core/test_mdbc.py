@@ -87,67 +87,58 @@ def test_floor_block_ghosts_mirror_up_into_the_water(make_case):
     assert np.all(vectors[:, 0] == 0.0) and np.allclose(vectors[:, 1], -2.0 * z)
 
 
+FLOOR = {"name": "shear", "dx": DX, "periodic_x": True, "domain": [[0.0, -3 * DX], [L, 1.0]],
+         "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
+         "fluid": [{"box": [[0.0, 0.0], [L, H]]}],
+         "walls": [{"block": {"box": [[0.0, -3 * DX], [L, 0.0]]}}]}
+GAMMA = 3.0
+
+
+def _floor(make_case, velocity, u):
+    """A periodic floor (face z = 0) under fluid with u = u(z) and w = u(z) / 2, evaluated once
+    with the mDBC wall velocity `velocity`: (simulation, wall mask)."""
+    sim = Simulation.from_case(make_case({**FLOOR, "boundary": {"model": "mdbc", "velocity": velocity}}))
+    fluid = sim.I[S.KIND] == S.FLUID
+    sim.F[S.U][fluid] = u(sim.F[S.Z][fluid])
+    sim.F[S.W][fluid] = 0.5 * u(sim.F[S.Z][fluid])
+    evaluate(sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm, zeros())
+    return sim, sim.I[S.KIND] == S.WALL
+
+
+def _first_row_ax(sim):
+    return sim.F[S.AX][(sim.I[S.KIND] == S.FLUID) & (sim.F[S.Z] < DX)]
+
+
 def test_no_slip_velocity_extends_a_shear_flow_through_the_face(make_case):
     # u = gamma z over a periodic floor whose face is z = 0: the corrected interpolation is exact
     # for a linear field, so the mirror 2 u_wall - u_ghost is the profile itself at the particle
-    gamma = 3.0
-    case = make_case({"name": "shear", "dx": DX, "periodic_x": True,
-                      "boundary": {"model": "mdbc", "velocity": "no_slip"},
-                      "domain": [[0.0, -3 * DX], [L, 1.0]],
-                      "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
-                      "fluid": [{"box": [[0.0, 0.0], [L, H]]}],
-                      "walls": [{"block": {"box": [[0.0, -3 * DX], [L, 0.0]]}}]})
-    sim = Simulation.from_case(case)
-    fluid = sim.I[S.KIND] == S.FLUID
-    sim.F[S.U][fluid] = gamma * sim.F[S.Z][fluid]
-    sim.F[S.W][fluid] = 0.5 * gamma * sim.F[S.Z][fluid]
-    evaluate(sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm, zeros())
-    wall = sim.I[S.KIND] == S.WALL
+    sim, wall = _floor(make_case, "no_slip", lambda z: GAMMA * z)
     z = sim.F[S.Z][wall]
-    err = max(np.abs(sim.F[S.UB][wall] - gamma * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * gamma * z).max())
+    err = max(np.abs(sim.F[S.UB][wall] - GAMMA * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * GAMMA * z).max())
     print(f"no-slip mirror of u = gamma z: max error {err:.2e} m/s over {wall.sum()} wall particles "
-          f"(|u_b| up to {gamma * 2.5 * DX:.3f}; tolerance 1e-9)")
+          f"(|u_b| up to {GAMMA * 2.5 * DX:.3f}; tolerance 1e-9)")
     assert err < 1e-9
     # the viscous terms see it: a uniform stream over the floor is slowed, with wall velocity not
-    still = Simulation.from_case(case)
-    still.F[S.U][still.I[S.KIND] == S.FLUID] = 1.0
-    evaluate(still.F, still.I, still.cell_start, still.g, still.gi, still.prm, still.iprm, zeros())
-    first = (still.I[S.KIND] == S.FLUID) & (still.F[S.Z] < DX)
-    assert np.all(still.F[S.UB][still.I[S.KIND] == S.WALL] == pytest.approx(-1.0))
-    assert np.all(still.F[S.AX][first] < 0.0)
+    still, wall = _floor(make_case, "no_slip", lambda z: np.ones_like(z))
+    assert np.all(still.F[S.UB][wall] == pytest.approx(-1.0))
+    assert np.all(_first_row_ax(still) < 0.0)
 
 
 def test_free_slip_velocity_keeps_the_tangential_part_and_mirrors_the_normal(make_case):
-    # u = gamma z, w = gamma z / 2 over a periodic floor (face z = 0, wall at rest): the ghost at
-    # -z carries (-gamma z, -gamma z / 2); free slip keeps u and reverses w
-    gamma = 3.0
-    floor = {"name": "shear", "dx": DX, "periodic_x": True, "domain": [[0.0, -3 * DX], [L, 1.0]],
-             "time": {"end": 1.0, "snapshot_every": 1.0, "probe_every": 1.0},
-             "fluid": [{"box": [[0.0, 0.0], [L, H]]}],
-             "walls": [{"block": {"box": [[0.0, -3 * DX], [L, 0.0]]}}]}
-    sim = Simulation.from_case(make_case({**floor, "boundary": {"model": "mdbc",
-                                                                  "velocity": "free_slip"}}))
-    fluid = sim.I[S.KIND] == S.FLUID
-    sim.F[S.U][fluid] = gamma * sim.F[S.Z][fluid]
-    sim.F[S.W][fluid] = 0.5 * gamma * sim.F[S.Z][fluid]
-    evaluate(sim.F, sim.I, sim.cell_start, sim.g, sim.gi, sim.prm, sim.iprm, zeros())
-    wall = sim.I[S.KIND] == S.WALL
+    # u = gamma z, w = gamma z / 2 over the floor (wall at rest): the ghost at -z carries
+    # (-gamma z, -gamma z / 2); free slip keeps u and reverses w
+    sim, wall = _floor(make_case, "free_slip", lambda z: GAMMA * z)
     z = sim.F[S.Z][wall]
-    err = max(np.abs(sim.F[S.UB][wall] + gamma * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * gamma * z).max())
+    err = max(np.abs(sim.F[S.UB][wall] + GAMMA * z).max(), np.abs(sim.F[S.WB][wall] - 0.5 * GAMMA * z).max())
     print(f"free-slip mirror of (gamma z, gamma z / 2): max error {err:.2e} m/s (tolerance 1e-9)")
     assert err < 1e-9
     # a uniform stream over the floor feels no viscous drag: its first row's acceleration is
     # that of the same water at rest (pressure only); with no-slip it is slowed
-    def first_row_ax(u, velocity):
-        s = Simulation.from_case(make_case({**floor, "boundary": {"model": "mdbc",
-                                                                    "velocity": velocity}}))
-        s.F[S.U][s.I[S.KIND] == S.FLUID] = u
-        evaluate(s.F, s.I, s.cell_start, s.g, s.gi, s.prm, s.iprm, zeros())
-        first = (s.I[S.KIND] == S.FLUID) & (s.F[S.Z] < DX)
-        return s.F[S.AX][first]
-    rest = first_row_ax(0.0, "free_slip")
-    assert np.allclose(first_row_ax(1.0, "free_slip"), rest, rtol=0.0, atol=1e-12)
-    assert np.all(first_row_ax(1.0, "no_slip") < rest - 1e-6)
+    rest = _first_row_ax(_floor(make_case, "free_slip", np.zeros_like)[0])
+    stream = _first_row_ax(_floor(make_case, "free_slip", lambda z: np.ones_like(z))[0])
+    slowed = _first_row_ax(_floor(make_case, "no_slip", lambda z: np.ones_like(z))[0])
+    assert np.allclose(stream, rest, rtol=0.0, atol=1e-12)
+    assert np.all(slowed < rest - 1e-6)
 
 
 def test_no_slip_needs_mdbc_and_follows_the_boundary_model(make_case):
