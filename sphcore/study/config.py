@@ -205,6 +205,19 @@ def scheme_value(phys: dict, key: str):
     return SCHEME_PRESETS[phys.get("scheme", SCHEME.default)].get(key, phys[key])
 
 
+def scheme_sections(phys: dict) -> dict:
+    """The numerics sections of a case from the config's physics: its density filter and
+    diffusion, replaced by what the scheme's preset sets (registry.SCHEME_PRESETS: the scheme
+    decides them), and the optional physics.shifting over the scheme's shifting (as a case
+    file's own section replaces its preset's)."""
+    from sphcore.registry import SCHEME, SCHEME_PRESETS
+
+    own = {"shifting": dict(phys["shifting"])} if "shifting" in phys else {}
+    return {"density_filter": dict(phys["density_filter"]),
+            "density_diffusion": dict(phys["density_diffusion"]),
+            **SCHEME_PRESETS[phys.get("scheme", SCHEME.default)], **own}
+
+
 def _check_cross_keys(config: dict) -> None:
     from sphcore.study.transom import fr_l_name, fr_t_name, study_cases
 

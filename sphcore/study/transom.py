@@ -41,9 +41,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from sphcore.registry import SCHEME, SCHEME_PRESETS
+from sphcore.registry import SCHEME
 
-from .config import scheme_value
+from .config import scheme_sections, scheme_value
 from .lattice import MAX_DRAFT_ROUNDING, draft_rounding, whole_dx  # noqa: F401
 from .names import fr_l_name, fr_t_name, parse_name, still_name  # noqa: F401
 from .waves import (deep_water_wavelength, depth_for_depth_froude, depth_froude,  # noqa: F401
@@ -312,16 +312,12 @@ def _box(x0, z0, x1, z1):
 def case_document(plan: CasePlan, spec: dict) -> dict:
     """The sphcore case file (docs/interfaces.md) of a plan, as a YAML-ready mapping.
 
-    physics.scheme (default paper) is written to the case, and the sections its preset sets
-    (registry.SCHEME_PRESETS) replace the config's: the scheme decides them. The optional
-    physics.shifting replaces the scheme's shifting, as a case file's own section replaces its
-    preset's.
+    physics.scheme (default paper) is written to the case with the sections of
+    :func:`sphcore.study.config.scheme_sections`.
     """
     phys = spec["physics"]
     scheme = phys.get("scheme", SCHEME.default)
-    numerics = {"density_filter": dict(phys["density_filter"]),
-                "density_diffusion": dict(phys["density_diffusion"]), **SCHEME_PRESETS[scheme],
-                **({"shifting": dict(phys["shifting"])} if "shifting" in phys else {})}
+    numerics = scheme_sections(phys)
     g = float(spec["gravity_m_per_s2"])
     layers = int(phys["boundary_layers"])
     x_aft, x_bow = plan.x_transom0_m, plan.x_transom0_m - plan.body_length_m
