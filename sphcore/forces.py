@@ -5,8 +5,9 @@ For a fluid particle i, over neighbours j within 2h (all kinds): continuity (pap
 (Dalrymple & Rogers 2006, Eq. 16) with the velocity gradient for the next stress (lagged one
 evaluation, as SPHysics), and optional density diffusion over fluid neighbours (delta-SPH).
 With the mDBC no-slip or free-slip velocity (`boundary.velocity: no_slip | free_slip`,
-sphcore.mdbc) a wall or body particle enters the viscous terms (laminar viscosity, the velocity gradient of the SPS stress)
-with its mirrored velocity UB, WB; continuity and artificial viscosity keep its own velocity.
+sphcore.mdbc) a wall or body particle enters the viscous terms (laminar viscosity, the velocity
+gradient of the SPS stress) with its mirrored velocity UB, WB; continuity and artificial
+viscosity keep its own velocity.
 A boundary particle (dynamic boundary condition, Dalrymple & Knio 2001) gathers d rho/dt and the
 fluid's force on it (pressure, viscosity, the fluid's SPS stress) over fluid neighbours only, a
 wall or body particle also over open-boundary buffer particles (fluid outside the domain: else a

@@ -97,10 +97,14 @@ def bottom_gaps(snap: dict, x_transom: float, still_z: float, sections: int = BO
     return gaps
 
 
+def window_snapshots(times: dict, start: float, end: float) -> list:
+    """Names of the snapshots inside the window [start, end]."""
+    return [n for n, t in times.items() if start - 1e-9 <= t <= end + 1e-9]
+
+
 def pick_snapshot(times: dict, start: float, end: float) -> str:
     """The last snapshot inside the window, else the last one."""
-    inside = [n for n, t in times.items() if start - 1e-9 <= t <= end + 1e-9]
-    pool = inside or list(times)
+    pool = window_snapshots(times, start, end) or list(times)
     return max(pool, key=lambda n: times[n])
 
 
@@ -150,10 +154,10 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) ->
                   "speed_m_per_s": speed[keep], "kind": snap["kind"][keep]}
                  ).to_csv(out["snapshot"], index=False)
 
-    inside = [n for n, tn in res["snapshot_times"].items()
-              if plan.window_start_s - 1e-9 <= tn <= plan.end_s + 1e-9] or [name]
-    gaps = np.array([bottom_gaps(read_snapshot(run_path, n), transom_x(res, res["snapshot_times"][n]),
-                                 still) for n in inside])
+    times = res["snapshot_times"]
+    inside = window_snapshots(times, plan.window_start_s, plan.end_s) or [name]
+    gaps = np.array([bottom_gaps(read_snapshot(run_path, n), transom_x(res, times[n]), still)
+                     for n in inside])
     finite = np.isfinite(gaps)
     mean_gap = np.where(finite.any(axis=0), np.where(finite, gaps, 0.0).sum(axis=0)
                         / np.maximum(finite.sum(axis=0), 1), np.nan)
