@@ -273,6 +273,38 @@ def _menu_link(label):
     return f"//a[span[normalize-space()={lit}]]"
 
 
+def click(driver, xpath, timeout):
+    """Click the first element at xpath once a click reaches it. The report's menu slides in
+    (CSS transitions): while it moves, a click at a link's centre can land on a neighbour
+    (ElementClickInterceptedException), and a re-render can replace the link (stale element).
+    Both are retried, finding the element again, until timeout, and then raise TimeoutException
+    naming the last one. Returns False where no such element exists."""
+    from selenium.common.exceptions import (ElementClickInterceptedException,
+                                            ElementNotInteractableException,
+                                            StaleElementReferenceException, TimeoutException)
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
+    if not driver.find_elements(By.XPATH, xpath):
+        return False
+    last = []
+
+    def clicked(_):
+        try:
+            found = driver.find_elements(By.XPATH, xpath)
+            if found:
+                found[0].click()
+                return True
+        except (ElementClickInterceptedException, ElementNotInteractableException,
+                StaleElementReferenceException) as err:
+            last[:] = [type(err).__name__]
+        return False
+    try:
+        WebDriverWait(driver, timeout, poll_frequency=0.2).until(clicked)
+    except TimeoutException:
+        raise TimeoutException(f"{xpath} not clickable ({', '.join(last) or 'gone'})") from None
+    return True
+
+
 def check_report(driver, url, items, intro, shots, timeout=20):
     """Open the Snakemake report at url and show each item (dicts of report_items.py): its
     category (and subcategory) in the menu, its row in the results table, its content (an image
@@ -297,20 +329,14 @@ def check_report(driver, url, items, intro, shots, timeout=20):
         path, where = item["path"], f"{item['path']}"
         try:
             open_page(driver, url, results_menu)
-            menu = driver.find_elements(By.XPATH, _menu_link(item["category"]))
-            if not menu:
+            if not click(driver, _menu_link(item["category"]), timeout):
                 problems.append(f"{where}: no menu entry for category {item['category']!r}")
                 continue
-            menu[0].click()
             row_xpath = f"//table//tbody/tr[td[1][normalize-space()='{path}']]"
-            rows = driver.find_elements(By.XPATH, row_xpath)
-            if not rows:           # several subcategories: pick ours first
-                sub = driver.find_elements(By.XPATH, _menu_link(item["subcategory"]))
-                if sub:
-                    sub[0].click()
-                rows = wait.until(lambda d: d.find_elements(By.XPATH, row_xpath))
-            row = rows[0]
-            row.find_element(By.XPATH, ".//a[@iconname='eye']").click()
+            if not driver.find_elements(By.XPATH, row_xpath):   # several subcategories
+                click(driver, _menu_link(item["subcategory"]), timeout)
+                wait.until(lambda d: d.find_elements(By.XPATH, row_xpath))
+            click(driver, row_xpath + "//a[@iconname='eye']", timeout)
             if path.endswith((".png", ".svg", ".jpg", ".jpeg")):
                 img = wait.until(lambda d: d.find_elements(
                     By.XPATH, "//img[starts-with(@src, 'data:image')]"))[0]
@@ -330,15 +356,12 @@ def check_report(driver, url, items, intro, shots, timeout=20):
                     problems.append(f"{where}: HTML page shows almost nothing ({body!r})")
             driver.save_screenshot(str(shots / (Path(path).name.replace(".", "_") + ".png")))
             if item.get("caption"):
-                rows = driver.find_elements(By.XPATH, row_xpath)
-                info = rows[0].find_elements(By.XPATH, ".//a[@iconname='information-circle']") \
-                    if rows else []
-                if info:
-                    info[0].click()
+                click(driver, row_xpath + "//a[@iconname='information-circle']", timeout)
                 shown = " ".join(driver.find_element(By.ID, "app").text.split())
                 if item["caption"] not in shown:
                     problems.append(f"{where}: caption {item['caption']!r} not shown")
-        except TimeoutException:
-            problems.append(f"{where}: not shown within {timeout} s")
+        except TimeoutException as err:
+            problems.append(f"{where}: not shown within {timeout} s"
+                            + (f" ({err.msg})" if err.msg else ""))
         problems += [f"{where}: {e}" for e in page_errors(driver)]
     return problems
