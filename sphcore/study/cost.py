@@ -158,14 +158,26 @@ def main(argv=None):
         print(both.round(3).to_string(index=False))
 
 
-def runtime_minutes(spec: dict, rate_per_thread: float, threads: int, safety: float,
-                    minimum: int) -> int:
-    """A batch time limit for one case: safety x (fluid particles ~ tank area / dx^2, times
-    the estimated steps) / (rate x threads), in whole minutes, at least ``minimum``."""
+def particle_steps(spec: dict) -> float:
+    """Estimated size of a case: fluid particles (tank area / dx^2) times its estimated steps."""
     plan = plan_case(spec)
     n = plan.tank_length_m * plan.depth_m / plan.dx_m**2
-    seconds = safety * n * estimated_steps(plan, spec["physics"]["cfl"]) / (rate_per_thread * threads)
+    return n * estimated_steps(plan, spec["physics"]["cfl"])
+
+
+def runtime_minutes(spec: dict, rate_per_thread: float, threads: int, safety: float,
+                    minimum: int) -> int:
+    """A batch time limit for one case: safety x :func:`particle_steps` / (rate x threads), in
+    whole minutes, at least ``minimum``."""
+    seconds = safety * particle_steps(spec) / (rate_per_thread * threads)
     return max(int(minimum), int(math.ceil(seconds / 60.0)))
+
+
+def start_priority(spec: dict) -> int:
+    """The simulate rule's Snakemake priority: :func:`particle_steps` in millions, at least 1, so
+    the largest cases start first (longest processing time first: on 2 cores the quick study's
+    FrT3.50, half its cost, started last and then ran alone)."""
+    return max(1, int(particle_steps(spec) / 1e6))
 
 
 if __name__ == "__main__":

@@ -382,7 +382,8 @@ def read_plan(path) -> CasePlan:
 # ---------------------------------------------------------------------------- cost estimate
 # The size and cost estimates live in sphcore.study.cost; they stay reachable from here
 # (transom.particle_counts, transom.runtime_minutes, ...) without an import cycle.
-_COST = ("particle_counts", "estimated_steps", "estimate", "plan_table", "setup_table", "runtime_minutes", "main")
+_COST = ("particle_counts", "estimated_steps", "estimate", "plan_table", "setup_table",
+         "runtime_minutes", "start_priority", "main")
 
 
 def __getattr__(name):

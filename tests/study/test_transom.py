@@ -376,3 +376,13 @@ def test_config_shifting_replaces_the_schemes(quick, tmp_path):
 def _plan_and_spec(config):
     spec = transom.study_cases(config)["FrT2.50"]
     return transom.plan_case(spec), spec
+
+
+def test_the_largest_cases_start_first(quick):
+    """The simulate rule's priority (cost.start_priority) orders the quick study's runs by their
+    estimated particle-steps: FrT3.50, half the study, starts first instead of last."""
+    specs = transom.study_cases(quick)
+    rank = {name: transom.start_priority(spec) for name, spec in specs.items()}
+    assert max(rank, key=rank.get) == "FrT3.50"
+    assert rank["FrT3.50"] > 2 * rank["FrT3.00"] > 2 * rank["FrT1.50"] >= 2
+    assert min(rank.values()) >= 1

@@ -1,6 +1,7 @@
 # One SPH run per case. The CLI sets numba's threads from --threads (numba ignores
 # OMP_NUM_THREADS); it writes OUT.h5 atomically (and OUT.xdmf) and exits non-zero on failure,
-# leaving its log. Runtime (minutes, SLURM) is estimated from the case's size.
+# leaving its log. Runtime (minutes, SLURM) is estimated from the case's size, and so is the
+# priority: the largest runs start first (sphcore.study.cost.start_priority).
 # Long runs: checkpoints go to results/<study>/runs/{case}.h5.work/ (not an output; removed by the solver
 # after success) every simulate.checkpoint_minutes; `--resume` makes a retry (profiles set
 # `retries`) continue from the newest one, and SIGTERM (SLURM's --signal before the time limit)
@@ -24,6 +25,7 @@ rule simulate:
     benchmark:
         f"{R}/benchmarks/simulate/{{case}}.tsv"
     threads: config["simulate"]["threads"]
+    priority: lambda wc: transom.start_priority(ALL_CASES[wc.case])
     resources:
         mem_mb=config["simulate"]["mem_mb"],
         runtime=lambda wc, threads: transom.runtime_minutes(
