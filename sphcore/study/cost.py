@@ -174,9 +174,9 @@ def runtime_minutes(spec: dict, rate_per_thread: float, threads: int, safety: fl
 
 
 def start_priority(spec: dict) -> int:
-    """The simulate rule's Snakemake priority: :func:`particle_steps` in millions, at least 1, so
-    the largest cases start first (longest processing time first: on 2 cores the quick study's
-    FrT3.50, half its cost, started last and then ran alone)."""
+    """The make_case and simulate rules' Snakemake priority: :func:`particle_steps` in millions,
+    at least 1, so the largest cases start first (longest processing time first: on 2 cores the
+    quick study's FrT3.50, half its cost, had started last and then run alone)."""
     return max(1, int(particle_steps(spec) / 1e6))
 
 

@@ -366,14 +366,9 @@ def main(argv=None):
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     for name in CONFIGS:
         update_config(config, yaml.safe_load((ROOT / name).read_text()))
+    from sphcore.study.cost import particle_steps
     cases = transom.study_cases(config)
-
-    def work(name):
-        plan = transom.plan_case(cases[name])
-        n = plan.tank_length_m * plan.depth_m / plan.dx_m ** 2
-        return n * transom.estimated_steps(plan, cases[name]["physics"]["cfl"])
-
-    target = max(cases, key=work)   # the longest case: interrupted three times
+    target = max(cases, key=lambda name: particle_steps(cases[name]))   # interrupted three times
 
     work_dir = (ROOT / args.work).resolve()
     local, slurm = work_dir / "local", work_dir / "slurm"

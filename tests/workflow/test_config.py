@@ -9,7 +9,8 @@ from sphcore.study.config import ConfigError, check_config, load_schema
 
 from conftest import ROOT, snakemake
 
-CONFIGS = ["config/config.yaml", "config/standard.yaml", "config/paper.yaml", "config/smoke.yaml"]
+CONFIGS = ["config/config.yaml", "config/flume.yaml", "config/standard.yaml", "config/paper.yaml",
+           "config/smoke.yaml"]
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 
 
@@ -111,6 +112,23 @@ def test_dry_run_of_every_config(name, workflow_copy):
     assert outputs and all(f.startswith(f"results/{cfg['study']}/") for f in outputs), outputs[:5]
     assert any(line.split()[:2] == ["convergence_table", "1"] for line in out.splitlines()) \
         == bool(cfg.get("convergence"))
+
+
+def test_the_largest_case_is_written_and_run_first(workflow_copy):
+    """Dry run of the quick study: make_case and simulate carry the case's start priority
+    (sphcore.study.cost.start_priority), the same for both rules of one case, so the largest
+    case's file is not starved behind the other runs and its run starts first."""
+    import re
+
+    res = snakemake(workflow_copy, "-n", "--configfile", "config/config.yaml")
+    assert res.returncode == 0, res.stderr[-2000:]
+    jobs = re.findall(r"rule (make_case|simulate):\n(?:.*\n)*?\s+wildcards: case=(\S+)\n"
+                      r"\s+priority: (\d+)", res.stdout + res.stderr)
+    found = {(rule, case): int(p) for rule, case, p in jobs}
+    cases = {case for _, case in found}
+    assert len(cases) >= 12, sorted(found)
+    assert all(found[("make_case", c)] == found[("simulate", c)] >= 1 for c in cases)
+    assert max(cases, key=lambda c: found[("simulate", c)]) == "FrT3.50"
 
 
 def test_dry_run_slurm_profile_declares_resources(workflow_copy):
