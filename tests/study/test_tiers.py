@@ -9,7 +9,8 @@ from sphcore.study.config import check_config, results_dir
 from sphcore.study.cost import plan_table
 
 ROOT = Path(__file__).resolve().parents[2]
-TIERS = ["config/smoke.yaml", "config/config.yaml", "config/standard.yaml", "config/paper.yaml"]
+TIERS = ["config/smoke.yaml", "config/config.yaml", "config/flume.yaml", "config/standard.yaml",
+         "config/paper.yaml"]
 BUDGET_S = 10 * 3600   # an overnight run: 10 h on 2 cores
 
 
@@ -24,7 +25,8 @@ def cost_s(cfg):
 
 def test_each_tier_has_its_own_folder():
     dirs = [results_dir(load(name)) for name in TIERS]
-    assert dirs == ["results/smoke", "results/quick", "results/standard", "results/paper"]
+    assert dirs == ["results/smoke", "results/quick", "results/flume", "results/standard",
+                    "results/paper"]
 
 
 def test_standard_tier_fits_the_night_at_the_finest_fr_l_resolution():
