@@ -341,9 +341,11 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "first_crest_xi_over_T": crest["crest_xi"] / T,
         "trough_zeta_m": crest["trough_zeta"], "wave_height_m": crest["wave_height"],
         "wavelength_m": lam, "wavelength_method": method,
-        "wavelength_linear_m": plan.deep_wavelength_m,
+        # linear theory in the case's tank (the finite-depth wave at phase speed U; NaN where
+        # U >= sqrt(g H): no wave train): wavelength, and the dry-transom slope 2 T / lambda
+        "wavelength_linear_m": plan.wavelength_m,
         "wave_slope": wave_slope(crest["wave_height"], lam),
-        "wave_slope_linear": 1.0 / (math.pi * plan.froude_t**2),
+        "wave_slope_linear": 2.0 * T / plan.wavelength_m,
         "transom": {True: "wet", False: "dry", None: "unknown"}[wet],
         "transom_surface_above_edge_m": first + T,
         "transom_dry_fraction": transom_dry_fraction(first, T),

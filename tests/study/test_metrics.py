@@ -133,6 +133,9 @@ def test_extract_and_case_metrics_on_a_fake_result(tmp_path, setup):
     assert row["first_crest_zeta_m"] == pytest.approx(T, abs=2e-3)
     assert row["wavelength_m"] == pytest.approx(lam, rel=0.05)
     assert row["wave_slope"] == pytest.approx(2 * T / lam, rel=0.08)
+    # the references: the finite-depth wave of the tank (2.5 % longer than deep water's here)
+    assert row["wavelength_linear_m"] == plan.wavelength_m > 1.02 * plan.deep_wavelength_m
+    assert row["wave_slope_linear"] == pytest.approx(2 * T / plan.wavelength_m)
     assert row["transom"] == "dry" and row["mean_drag_N_per_m"] == pytest.approx(7.5)
     assert row["setup"] == setup and plan.setup == setup
     assert row["particles"] == 1150 and row["depth_froude"] == pytest.approx(plan.depth_froude)

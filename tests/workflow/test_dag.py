@@ -70,7 +70,8 @@ def test_fake_solver_dag_rerun_change_and_failure(workflow_copy):
     assert res.returncode == 0, res.stderr[-3000:]
     table = _check_outputs(wd, SMOKE_CASES)
     row = table.set_index("case").loc["FrT2.00"]
-    # the fake wake is -T cos(k xi) with the deep-water k: crest T at lambda/2, S = 1/(pi Fr^2)
+    # the fake wake is -T cos(k xi) with the deep-water k: crest T at lambda/2, S = 1/(pi Fr^2),
+    # within 4 % of the table's finite-depth reference 2 T / lambda at U/sqrt(g H) = 0.7
     assert row.first_crest_zeta_m == pytest.approx(row.T_m, abs=0.15 * row.T_m)
     assert row.wave_slope == pytest.approx(row.wave_slope_linear, rel=0.1)
     assert row.transom == "dry"
