@@ -15,9 +15,9 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   buffer_layers: 4     # inflow and outflow buffers 4 dx deep (> 2h = 2.6 dx)
 
 resolution:
-  # flume: T/dx = 4 for the draft sweep, the resolution at which the flume's wavelength at Fr_T = 2.5
-  # is within 5 % of linear theory (GCI of T/dx 6 and 8: 6.4 %; docs/verification.md); the
-  # Fr_T = 3.5 case (71,448 particles, 45,255 steps) took 59 min on one core, most of the study.
+  # flume: T/dx = 4 for the draft sweep; at Fr_T = 2.5 the flume's wavelength is 5.2 % over
+  # linear theory here and 1.3 % at T/dx = 8 (GCI of T/dx 6 and 8: 6.4 %; docs/verification.md).
+  # The Fr_T = 3.5 case (71,448 particles, 45,255 steps) took 59 min on one core.
   fr_t_draft_over_dx: 4.0
   # T_T/dx for the Fr_L cases (towed; each ~1-2 min at 2).
   fr_l_draft_over_dx: 2.0
