@@ -10,7 +10,6 @@ in both set-ups, towed and flume (:func:`setup_table`). The case geometry itself
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import yaml

@@ -441,7 +441,8 @@ def main(argv=None):
         problems.append(f"cases retried without being interrupted: {others}")
 
     threads = config["simulate"]["threads"]
-    estimates = {c: work(c) / (config["simulate"]["planning_rate"] * threads) for c in cases}
+    rate = config["simulate"]["planning_rate"] * threads
+    estimates = {c: particle_steps(cases[c]) / rate for c in cases}
     problems += runtime_table(sorted(cases), estimates, inter.records, inter.attempts, local)
 
     if problems:
