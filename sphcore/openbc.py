@@ -18,6 +18,13 @@ al. 2019), on vertical lines x = x_b with the flow in +x.
   flow-through times, its count falling 9 %). Without a level (a supercritical stream, whose
   outflow must impose nothing) the density is extrapolated too. Particles past the buffer
   (x > x_b + layers dx) are removed.
+- A fixed level reflects a long wave that reaches it (the water behind a transom sloshes between
+  the step and the outflow for as long as a run lasts). With a `mean_velocity` U as well, the
+  outflow radiates: its level is z_s + sqrt(H / g) (u_b - U), u_b the mean u of its buffer
+  particles (a depth average of the fluid's velocity at the line) and H = z_s - z[0], the
+  characteristic condition of Flather (1976, Mem. Soc. R. Sci. Liege 10:141): a long wave of
+  elevation eta carries u' = eta sqrt(g / H) and leaves through it. In a steady stream of flux
+  U H the mean velocity is U at depth H, so the level stays z_s.
 - Walls: a wall particle gathers its dynamic-boundary density over the buffer particles too
   (`forces.interact`), so that the fluid that crosses an outflow line does not vanish from the
   support of the walls beside it (which would compress them without end). A wall particle beyond
@@ -51,9 +58,9 @@ from .neighbours import N_SEGMENTS, cell_xz, segment, separation
 
 # columns of the open-boundary table: kind (0 inflow, 1 outflow), x_b, z range, inflow velocity,
 # buffer depth layers * dx, level of the hydrostatic density (its `level`; without one an
-# inflow's z[1], an outflow's NaN: extrapolated)
-B_KIND, B_X, B_ZLO, B_ZHI, B_U, B_W, B_DEPTH, B_LEVEL = range(8)
-N_B_COLS = 8
+# inflow's z[1], an outflow's NaN: extrapolated), an outflow's mean_velocity (NaN: a fixed level)
+B_KIND, B_X, B_ZLO, B_ZHI, B_U, B_W, B_DEPTH, B_LEVEL, B_UMEAN = range(9)
+N_B_COLS = 9
 IN, OUT = 0, 1
 
 
@@ -66,8 +73,9 @@ def boundary_table(case) -> np.ndarray:
     out = np.zeros((len(case.open_boundaries), N_B_COLS))
     for k, b in enumerate(case.open_boundaries):
         level = b.level if b.level is not None else (b.z[1] if b.kind == "inflow" else np.nan)
+        u_mean = b.mean_velocity if b.mean_velocity is not None else np.nan
         out[k] = (IN if b.kind == "inflow" else OUT, b.x, b.z[0], b.z[1], b.velocity[0],
-                  b.velocity[1], b.layers * case.dx, level)
+                  b.velocity[1], b.layers * case.dx, level, u_mean)
     return out
 
 
@@ -193,7 +201,7 @@ def open_boundary_stage(F, I, table, cell_start, g, gi, prm, iprm, hdt, end_of_s
             F[S.X, i] += hdt * F[S.U, i]
             F[S.Z, i] += hdt * F[S.W, i]
             level = table[ob, B_LEVEL]
-            if level == level:
+            if level == level and table[ob, B_UMEAN] != table[ob, B_UMEAN]:
                 F[S.RHO, i] = inflow_density(F[S.Z, i], level, rho0, b, gamma, gmag)
         elif k == S.WALL:
             ob = beyond_line(table, F[S.X, i])
@@ -202,10 +210,36 @@ def open_boundary_stage(F, I, table, cell_start, g, gi, prm, iprm, hdt, end_of_s
                                            I, cell_start, g, gi, prm, iprm)
                 if rho == rho:
                     F[S.RHO, i] = max(rho, rho0)
+    levels = radiating_levels(F, I, table, gmag)
+    for i in prange(n):
+        if kind[i] == S.OUTFLOW and levels[index[i]] == levels[index[i]]:
+            F[S.RHO, i] = inflow_density(F[S.Z, i], levels[index[i]], rho0, b, gamma, gmag)
     if not end_of_step:
         return
     for i in prange(n):
         convert_particle(F, I, table, i)
+
+
+@njit(cache=True)
+def radiating_levels(F, I, table, gmag):
+    """The level of each radiating outflow, z_s + sqrt(H / g) (u_b - U) (Flather 1976; module
+    docstring), NaN for every other boundary (and for an outflow whose buffer is empty). A serial
+    sum in the particles' order: the same at any thread count."""
+    nb = table.shape[0]
+    su = np.zeros(nb)
+    count = np.zeros(nb)
+    kind, index = I[S.KIND], I[S.BODY_INDEX]
+    for i in range(F.shape[1]):
+        if kind[i] == S.OUTFLOW:
+            su[index[i]] += F[S.U, i]
+            count[index[i]] += 1.0
+    levels = np.full(nb, np.nan)
+    for ob in range(nb):
+        u_mean = table[ob, B_UMEAN]
+        if table[ob, B_KIND] == OUT and u_mean == u_mean and count[ob] > 0.0:
+            z_s = table[ob, B_LEVEL]
+            levels[ob] = z_s + math.sqrt((z_s - table[ob, B_ZLO]) / gmag) * (su[ob] / count[ob] - u_mean)
+    return levels
 
 
 @njit(cache=True, inline="always")

@@ -225,6 +225,13 @@ def _check_open_boundaries(case: Case) -> None:
         if b.level is not None and b.kind == "outflow" and not b.z[0] < b.level <= b.z[1]:
             raise CaseError(f"{key}.level", f"{b.level:g} m lies outside its z range ({b.z[0]:g}, {b.z[1]:g}]",
                             "give a level above z[0], at most z[1]")
+        if b.mean_velocity is not None and b.level is None:
+            raise CaseError(f"{key}.mean_velocity", "a radiating outflow needs a level (its level "
+                            "follows the mean velocity about it)", "give the outflow a level or drop "
+                            "mean_velocity")
+        if b.mean_velocity is not None and b.mean_velocity < 0.0:
+            raise CaseError(f"{key}.mean_velocity", f"{b.mean_velocity:g} m/s points into the domain "
+                            "(the flow leaves an outflow in +x)", "give a mean velocity of at least 0")
         if b.level is not None and b.kind == "inflow" and not b.level >= b.z[1]:
             raise CaseError(f"{key}.level", f"{b.level:g} m lies below its z[1] = {b.z[1]:g} m (the "
                             "inflow's top row would have a negative pressure)",

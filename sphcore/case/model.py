@@ -252,7 +252,9 @@ class OpenBoundary:
     and are removed past the buffer. An inflow's pressure is hydrostatic below its `level`
     (default z[1], its still-water level; above z[1]: a stream under a lid at z[1]); an outflow
     with a `level` has the hydrostatic pressure below it (a subcritical stream needs this
-    downstream condition), without one the fluid's extrapolated density."""
+    downstream condition), without one the fluid's extrapolated density. An outflow with a level
+    and a `mean_velocity` U radiates long waves: its level follows the buffer's mean velocity u_b,
+    level + sqrt(H / g) (u_b - U) (Flather 1976; sphcore.openbc)."""
 
     name: str
     kind: str
@@ -261,6 +263,7 @@ class OpenBoundary:
     velocity: Point = (0.0, 0.0)
     layers: int = 4
     level: float | None = None
+    mean_velocity: float | None = None
 
     def buffer_box(self, dx: float) -> Box:
         """The buffer's box [[xmin, zmin], [xmax, zmax]]."""

@@ -270,6 +270,8 @@ def _open_boundary(d: dict) -> M.OpenBoundary:
     out = {**d, "x": float(d["x"]), "z": _point(d["z"]), **({"level": float(d["level"])} if "level" in d else {})}
     if "velocity" in d:
         out["velocity"] = _point(d["velocity"])
+    if "mean_velocity" in d:
+        out["mean_velocity"] = float(d["mean_velocity"])
     return M.OpenBoundary(**out)
 
 

@@ -34,7 +34,7 @@ PROBE_PARAMS = {"surface": (("frame", "x", "z"), ("x", "z")),
                 "flux": (("frame", "x", "z"), ("x", "z"))}
 # keys of each open-boundary kind: (allowed keys besides the selector, required keys)
 OPEN_BOUNDARY_PARAMS = {"inflow": (("name", "x", "z", "velocity", "layers", "level"), ("velocity",)),
-                        "outflow": (("name", "x", "z", "layers", "level"), ())}
+                        "outflow": (("name", "x", "z", "layers", "level", "mean_velocity"), ())}
 
 
 def _default(cls, name):
@@ -169,7 +169,10 @@ def _open_boundary_item() -> dict:
              "level": number("the level [m] below which its pressure is hydrostatic: an outflow's "
                              "(a subcritical stream's downstream condition; without it the fluid's "
                              "pressure is extrapolated), an inflow's (default its z[1]; above z[1] "
-                             "a stream under a lid at z[1])")}
+                             "a stream under a lid at z[1])"),
+             "mean_velocity": number("an outflow's mean stream velocity U [m/s], with its level: the "
+                                     "level then follows the buffer's mean velocity u_b, level + "
+                                     "sqrt(H / g) (u_b - U), so that long waves leave (Flather 1976)")}
     return mapping(props, required=("name", "kind", "x", "z"), cls=M.OpenBoundary,
                    allOf=variants("kind", OPEN_BOUNDARY_PARAMS))
 

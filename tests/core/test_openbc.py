@@ -33,7 +33,8 @@ open_boundaries:
 def test_boundary_table_and_initial_buffers():
     case = parse_case(STREAM)
     table = O.boundary_table(case)
-    assert table[0].tolist() == [O.IN, 0.0, 0.0, 0.1, 1.0, 0.0, 3 * DX, 0.1]
+    assert table[0, :8].tolist() == [O.IN, 0.0, 0.0, 0.1, 1.0, 0.0, 3 * DX, 0.1]
+    assert np.isnan(table[:, O.B_UMEAN]).all()                  # no mean velocity: a fixed level
     assert table[1, :7].tolist() == [O.OUT, 0.4, 0.0, 0.3, 0.0, 0.0, 3 * DX]
     assert np.isnan(table[1, O.B_LEVEL])                        # no level: extrapolated density
     level = parse_case(STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, level: 0.1}"))
@@ -99,8 +100,8 @@ def _few(points, kinds, index, u=None, rho=None):
     return F, I, cell_start, g, gi, prm, iprm
 
 
-TABLE = np.array([[O.IN, 0.0, 0.0, 0.1, 2.0, 0.5, 0.06, 0.1],
-                  [O.OUT, 0.4, 0.0, 0.3, 0.0, 0.0, 0.06, np.nan]])
+TABLE = np.array([[O.IN, 0.0, 0.0, 0.1, 2.0, 0.5, 0.06, 0.1, np.nan],
+                  [O.OUT, 0.4, 0.0, 0.3, 0.0, 0.0, 0.06, np.nan, np.nan]])
 
 
 def by_pid(F, I):
@@ -142,6 +143,28 @@ def test_outflow_particle_takes_the_fluid_values_at_its_mirror_node():
     depth = 0.2 - F2[S.Z, 1]
     assert F2[S.RHO, 1] == pytest.approx(1000.0 * (1 + 1000.0 * 9.81 * depth / prm[S.P_B]) ** (1 / 7))
     assert F2[S.U, 1] == pytest.approx(0.8)
+
+
+def test_radiating_outflow_level_follows_the_mean_velocity_of_its_buffer():
+    # Flather (1976): level z_s + sqrt(H / g) (u_b - U), u_b the mean u of the outflow's buffer
+    # particles, H = z_s - z[0]; here the two buffer particles mirror one fluid particle each
+    F, I, cs, g, gi, prm, iprm = _few([(0.385, 0.05), (0.415, 0.05), (0.385, 0.15), (0.415, 0.15)],
+                                      [S.FLUID, S.OUTFLOW, S.FLUID, S.OUTFLOW], [-1, 1, -1, 1],
+                                      u=[(1.1, 0.0), (0.0, 0.0), (1.3, 0.0), (0.0, 0.0)])
+    table = TABLE.copy()
+    table[1, O.B_LEVEL], table[1, O.B_UMEAN] = 0.2, 1.0
+    O.open_boundary_stage(F, I, table, cs, g, gi, prm, iprm, 1e-3, False)
+    F1, _ = by_pid(F, I)
+    assert (F1[S.U, 1], F1[S.U, 3]) == pytest.approx((1.1, 1.3))
+    level = 0.2 + math.sqrt(0.2 / 9.81) * (1.2 - 1.0)                # 0.2286 m
+    for k in (1, 3):
+        depth = level - F1[S.Z, k]
+        assert F1[S.RHO, k] == pytest.approx(1000.0 * (1 + 1000.0 * 9.81 * depth / prm[S.P_B]) ** (1 / 7))
+    assert O.radiating_levels(F, I, table, 9.81)[1] == pytest.approx(level)
+    assert np.isnan(O.radiating_levels(F, I, TABLE, 9.81)).all()    # a fixed level: none
+    # in a stream at its mean velocity the level is z_s
+    F[S.U, I[S.KIND] == S.OUTFLOW] = 1.0
+    assert O.radiating_levels(F, I, table, 9.81)[1] == 0.2
 
 
 def test_wall_beyond_a_line_takes_the_wall_density_at_its_mirror():
@@ -255,3 +278,14 @@ def test_inflow_level_below_its_top_row_is_refused(tmp_path, capsys):
 def test_inflow_velocity_out_of_the_domain_is_refused(tmp_path, capsys):
     text = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [-1.0, 0.0], layers: 3}")
     _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).velocity", "points out of the domain")
+
+
+def test_radiating_outflow_without_a_level_is_refused(tmp_path, capsys):
+    text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, mean_velocity: 1.0}")
+    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).mean_velocity", "needs a level")
+
+
+def test_radiating_outflow_with_a_negative_mean_velocity_is_refused(tmp_path, capsys):
+    text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, level: 0.1, "
+                          "mean_velocity: -1.0}")
+    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).mean_velocity", "points into the domain")
