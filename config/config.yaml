@@ -12,6 +12,8 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   plate_over_draft: 10 # plate (hull bottom) from the inflow to the transom: 10 T
   outflow_wavelengths: 1 # outflow 1 wavelength beyond the probed wake
   buffer_layers: 4     # inflow and outflow buffers 4 dx deep (> 2h = 2.6 dx)
+  outflow: fixed       # fixed: the still-water level held (reflection distance kept); radiating:
+                       # the level follows the outgoing long waves (Flather 1976)
 
 resolution:
   # T/dx for the draft sweep. Cost grows as (T/dx)^3 and as Fr_T^6 at fixed T/dx: the

@@ -13,6 +13,9 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   plate_over_draft: 10 # plate (hull bottom) from the inflow to the transom: 10 T
   outflow_wavelengths: 1 # outflow 1 wavelength beyond the probed wake
   buffer_layers: 4     # inflow and outflow buffers 4 dx deep (> 2h = 2.6 dx)
+  outflow: fixed       # the still-water level held, the outflow far enough that the long wave
+                       # it reflects is back at the step after the window (radiating: Flather
+                       # 1976, the level follows the outgoing long waves; no reflection distance)
 
 resolution:
   # flume: T/dx = 4 for the draft sweep; at Fr_T = 2.5 the flume's wavelength is 5.2 % over

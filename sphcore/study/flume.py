@@ -60,13 +60,19 @@ def layout(flume: dict, draft: float, probe_end: float, wavelength: float, end: 
            speed: float, depth: float, g: float, whole) -> tuple:
     """(plate length, outflow x) [m] with the inflow at x = 0: the plate ``plate_over_draft`` T
     long; the outflow ``outflow_wavelengths`` wavelengths beyond the last gauge column
-    ``probe_end`` behind the transom, and far enough
+    ``probe_end`` behind the transom, and, with a fixed level (``outflow: fixed``), far enough
     that the long wave it reflects is back at the step after ``end`` (binds at Fr_T <= 2 in the
     shipped configs); ``whole(length)`` rounds up to whole dx."""
     plate = whole(flume["plate_over_draft"] * draft)
-    beyond = max(probe_end + flume["outflow_wavelengths"] * wavelength,
-                 reflection_free_distance(end, speed, depth, g))
+    beyond = probe_end + flume["outflow_wavelengths"] * wavelength
+    if not radiating(flume):
+        beyond = max(beyond, reflection_free_distance(end, speed, depth, g))
     return plate, plate + whole(beyond)
+
+
+def radiating(flume: dict) -> bool:
+    """Whether the outflow radiates long waves (``flume.outflow: radiating``; sphcore.openbc)."""
+    return flume.get("outflow", "fixed") == "radiating"
 
 
 def case_sections(plan, spec: dict, box, body_name: str) -> dict:
@@ -94,5 +100,6 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
             {"name": INLET, "kind": "inflow", "x": 0.0, "z": [0.0, round(edge, 6)],
              "velocity": [u_in, 0.0], "layers": obc, "level": round(plan.inflow_level_z_m, 6)},
             {"name": OUTLET, "kind": "outflow", "x": round(x_out, 6),
-             "z": [0.0, round(plan.wall_top_z_m, 6)], "layers": obc, "level": round(still, 6)}],
+             "z": [0.0, round(plan.wall_top_z_m, 6)], "layers": obc, "level": round(still, 6),
+             **({"mean_velocity": round(plan.speed_m_per_s, 6)} if radiating(spec["flume"]) else {})}],
     }

@@ -333,6 +333,27 @@ def test_flume_plate_and_outflow_follow_the_config(quick):
     assert p.outflow_x_m - p.x_transom0_m >= p.probe_xi_m[-1] + 2 * p.wavelength_m - 1e-9
 
 
+def test_radiating_flume_outflow_lies_a_wavelength_beyond_the_wake(quick):
+    # flume.outflow: radiating drops the reflection distance (it binds at Fr_T <= 2): the outflow
+    # lies outflow_wavelengths beyond the gauge, gets the stream's mean velocity (Flather 1976),
+    # and no reflection is planned back
+    from sphcore.case import parse_case
+
+    _, fixed = _flume_cases(quick)
+    _, rad = _flume_cases(quick, outflow="radiating")
+    for name in ("FrT0.50", "FrT1.00", "FrT2.50"):
+        p, f = transom.plan_case(rad[name]), transom.plan_case(fixed[name])
+        beyond = p.probe_xi_m[-1] + p.wavelength_m
+        assert beyond - 1e-9 <= p.outflow_x_m - p.x_transom0_m < beyond + p.dx_m
+        assert p.outflow_x_m <= f.outflow_x_m and p.reflection_arrival_s == math.inf
+        outlet = parse_case(transom.case_yaml(p, rad[name])).open_boundaries[1]
+        assert outlet.mean_velocity == pytest.approx(p.speed_m_per_s, abs=1e-6)
+        assert outlet.level == pytest.approx(p.depth_m)
+        assert parse_case(transom.case_yaml(f, fixed[name])).open_boundaries[1].mean_velocity is None
+    p, f = transom.plan_case(rad["FrT0.50"]), transom.plan_case(fixed["FrT0.50"])
+    assert p.outflow_x_m < 0.2 * f.outflow_x_m                       # 1.09 m against 6.68 m
+
+
 @pytest.mark.parametrize("config, bound", [("config/config.yaml", 0.62), ("config/paper.yaml", 0.45)])
 def test_flume_share_of_the_towed_particle_steps(config, bound):
     """The cost table of both set-ups (cost.setup_table) at the same T/dx, settled wake length

@@ -49,6 +49,11 @@ properties:
                             description: "outflow this many wavelengths beyond the probed wake"}
       buffer_layers: {type: integer, minimum: 2, maximum: 20, default: 4,
                       description: "inflow and outflow buffers, dx (at least 2 h_over_dx)"}
+      outflow: {enum: [fixed, radiating], default: fixed,
+                description: "fixed: the outflow holds the still-water level and lies far enough
+                  that the long wave it reflects is back at the step after the window; radiating:
+                  its level follows the outgoing long waves (Flather 1976), which leave, so it lies
+                  outflow_wavelengths beyond the probed wake only"}
 
   resolution:
     type: object
