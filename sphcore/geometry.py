@@ -20,7 +20,8 @@ from sphcore.state import BODY, FLUID, WALL
 class Particles:
     """Particle arrays in generation order: fluid, then walls, then bodies.
 
-    kind: 0 fluid, 1 wall, 2 body; body: index into case.bodies (-1 otherwise);
+    kind: 0 fluid, 1 wall, 2 body; body: index into case.bodies (-1 otherwise); wall: index into
+    case.walls (-1 otherwise);
     surface_z: a fluid particle's still-water level (the top of its fluid box), NaN otherwise;
     fluid_box: index into case.fluid of a fluid particle's box (-1 otherwise).
     """
@@ -29,6 +30,7 @@ class Particles:
     z: np.ndarray
     kind: np.ndarray
     body: np.ndarray
+    wall: np.ndarray
     surface_z: np.ndarray
     fluid_box: np.ndarray
 
@@ -75,7 +77,7 @@ def body_aft_point(body: Body) -> tuple[float, float]:
 
 def build_particles(case: Case) -> Particles:
     """All particles of the case at t = 0: fluid (box by box), walls, bodies; deterministic."""
-    wx, wz = _wall_points(case)
+    wx, wz, wall_index = _wall_points(case)
     bodies = [body_points(body, case.dx) for body in case.bodies]
     bx, bz = _concat([(wx, wz), *bodies])
     fx, fz, fs, fb = _fluid_points(case, bx, bz)
@@ -87,6 +89,8 @@ def build_particles(case: Case) -> Particles:
         z=np.concatenate([fz, bz]),
         kind=np.repeat(np.array([FLUID, WALL, BODY], dtype=np.int8), [n_fluid, n_wall, body_index.size]),
         body=np.concatenate([np.full(n_fluid + n_wall, -1, dtype=np.int16), body_index]),
+        wall=np.concatenate([np.full(n_fluid, -1, dtype=np.int16), wall_index,
+                             np.full(body_index.size, -1, dtype=np.int16)]),
         surface_z=np.concatenate([fs, np.full(bx.size, np.nan)]),
         fluid_box=np.concatenate([fb, np.full(bx.size, -1, dtype=np.int16)]),
     )
@@ -231,15 +235,16 @@ def _concat(pairs) -> tuple[np.ndarray, np.ndarray]:
             np.concatenate([p[1] for p in pairs] + [np.empty(0)]))
 
 
-def _wall_points(case: Case) -> tuple[np.ndarray, np.ndarray]:
-    """Wall particles, tank by tank and block by block in case order."""
+def _wall_points(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Wall particles, tank by tank and block by block in case order, with their wall's index."""
     filled = []
     for wall in case.walls:
         if isinstance(wall, Block):
             filled.append(lattice_fill(wall.box, case.dx))
         else:
             filled.append(tank_points(wall, case.dx, case.x_period, case.z_period))
-    return _concat(filled)
+    index = [np.full(p[0].size, k, dtype=np.int16) for k, p in enumerate(filled)]
+    return (*_concat(filled), np.concatenate(index + [np.empty(0, np.int16)]))
 
 
 def _fluid_points(case: Case, bx: np.ndarray, bz: np.ndarray):

@@ -5,6 +5,7 @@ rho = rho0 [1 + rho0 g (z_s - z) / B]^(1/gamma); a boundary particle within 2h o
 hydrostatic density of the nearest fluid particle's column at its own depth, one further away
 rho0 (so dry walls do not push). Mass m = rho0 dx^2 for every particle. Fluid starts at rest, or
 with its box's `velocity`, or with the case's `initial` field (sphcore.initial: velocity and density).
+A block's particles carry its `velocity` and never move (a belt).
 """
 
 import math
@@ -16,7 +17,7 @@ from numba import njit
 
 from . import initial, openbc, timers
 from . import state as S
-from .case import CaseError
+from .case import Block, CaseError
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds, ghost_vectors
 from .integrate import advance, evaluate
@@ -179,6 +180,11 @@ class Simulation:
         box_velocity = np.array([f.velocity for f in case.fluid], dtype=np.float64).reshape(-1, 2)
         if np.any(box_velocity != 0.0):
             F[S.U, fluid], F[S.W, fluid] = box_velocity[particles.fluid_box[fluid[:n0]]].T
+        wall_velocity = np.array([w.velocity if isinstance(w, Block) else (0.0, 0.0) for w in case.walls],
+                                 dtype=np.float64).reshape(-1, 2)
+        if np.any(wall_velocity != 0.0):
+            walls = np.flatnonzero(particles.wall >= 0)
+            F[S.U, walls], F[S.W, walls] = wall_velocity[particles.wall[walls]].T
         if case.initial is not None:
             F[S.U, fluid], F[S.W, fluid], F[S.RHO, fluid] = initial.evaluate(
                 case.initial, F[S.X, fluid], F[S.Z, fluid], case.rho0, prm[S.P_B], case.eos.gamma)

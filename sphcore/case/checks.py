@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .model import FIXED_FRAME, TOL, Box, Case, CaseError, ForceProbe, OpenBoundary, Tank, body_key
+from .model import FIXED_FRAME, TOL, Block, Box, Case, CaseError, ForceProbe, OpenBoundary, Tank, body_key
 
 # an inflow buffer keeps a reserve of as many columns again upstream of its `layers` (sphcore.openbc)
 INFLOW_RESERVE_FACTOR = 2
@@ -29,6 +29,15 @@ def check_case(case: Case) -> None:
     _check_initial(case)
     _check_open_boundaries(case)
     _check_boundary(case)
+    _check_belts(case)
+
+
+def _check_belts(case: Case) -> None:
+    """A block's velocity slides it along its faces: one component is zero."""
+    for k, wall in enumerate(case.walls):
+        if isinstance(wall, Block) and wall.velocity[0] != 0.0 and wall.velocity[1] != 0.0:
+            raise CaseError(f"walls[{k}].block.velocity", f"{list(wall.velocity)} slides the block across "
+                            "its own faces (its particles do not move)", "give [u, 0] or [0, w]")
 
 
 def _check_boundary(case: Case) -> None:

@@ -194,9 +194,12 @@ class Tank:
 
 @dataclass(frozen=True)
 class Block:
-    """A solid block of wall particles filling the box on the dx lattice."""
+    """A solid block of wall particles filling the box on the dx lattice. Its particles show the
+    fluid `velocity` [m/s] and stay where they are: a wall sliding along its own faces (a belt,
+    the moving floor of a flume), exact for a block longer than the flow it touches."""
 
     box: Box
+    velocity: Point = (0.0, 0.0)
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -239,7 +239,9 @@ def _fluid(d: dict) -> M.FluidBox:
 def _wall(d: dict):
     if "tank" in d:
         return M.Tank(**{**d["tank"], "box": _box(d["tank"]["box"])})
-    return M.Block(box=_box(d["block"]["box"]))
+    block = d["block"]
+    extra = {"velocity": _point(block["velocity"])} if "velocity" in block else {}
+    return M.Block(box=_box(block["box"]), **extra)
 
 
 def _body(d: dict) -> M.Body:

@@ -196,7 +196,10 @@ def case_schema() -> dict:
     tank = mapping({"box": {**BOX, "description": "inner (wet) box [m]"},
                     "layers": integer_at_least(1, "rows of wall particles outside the box"),
                     "open_top": BOOLEAN}, required=("box",), cls=M.Tank)
-    wall = mapping({"tank": tank, "block": mapping({"box": BOX}, required=("box",))},
+    block = mapping({"box": BOX, "velocity": {
+        **POINT, "description": "velocity [u, w] its particles show the fluid without moving (a belt) "
+                                "[m/s], along x or z"}}, required=("box",))
+    wall = mapping({"tank": tank, "block": block},
                    minProperties=1, maxProperties=1,
                    **{"x-mend": "write - tank: {box: ...} or - block: {box: ...}"})
     motion = mapping({"velocity": {**POINT, "description": "[m/s]"}, "ramp": non_negative("[s]")},

@@ -331,6 +331,10 @@ NEW_KEY_REFUSALS = {
                                       initial={"field": "taylor_green", "speed": 1.0, "length": 1.0}),
                                  "fluid[0].velocity", "conflicts with initial.field"),
     "two errors, the shallower wins": (dict(colour="red", dx=-1.0), "colour", "unknown key"),
+    "belt across its faces": (dict(walls__1={"block": {"box": [[0.0, -0.1], [3.0, 0.0]], "velocity": [1.0, 0.5]}}),
+                              "walls[1].block.velocity", "give [u, 0] or [0, w]"),
+    "belt velocity one value": (dict(walls__1={"block": {"box": [[0.0, -0.1], [3.0, 0.0]], "velocity": [1.0]}}),
+                                "walls[1].block.velocity", "[x, z]"),
 }
 
 
@@ -348,6 +352,9 @@ def test_velocity_and_initial_are_read():
     case = parse_case(case_text(initial={"field": "taylor_green", "speed": 2, "length": 1.0}))
     assert case.initial.field == "taylor_green"
     assert (case.initial.param("speed"), case.initial.param("length")) == (2.0, 1.0)
+    case = parse_case(case_text(walls__1={"block": {"box": [[0.0, -0.1], [3.0, 0.0]], "velocity": [2, 0]}},
+                                walls__2={"block": {"box": [[3.0, -0.1], [3.5, 0.0]]}}))
+    assert case.walls[1].velocity == (2.0, 0.0) and case.walls[2].velocity == (0.0, 0.0)
 
 
 # ---------------------------------------------------------------- the schema
