@@ -79,7 +79,9 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     """The fluid, walls, bodies and open_boundaries of the flume's case file (docs/interfaces.md).
 
     Fluid under the plate at U_in, behind the step at U, both hydrostatic below H at t = 0; a
-    floor of ``physics.boundary_layers`` wall layers under the stream and its buffers; the plate
+    floor of ``physics.boundary_layers`` wall layers under the stream and its buffers, at rest or,
+    with ``flume.floor: belt``, sliding at U as the towed tank's floor does in the body's frame
+    (no boundary layer grows on it: the towed tank's water is at rest on its floor); the plate
     a body at rest (its aft face the transom); the outflow's z range up to the walls' top.
     """
     dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
@@ -93,7 +95,9 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
         "fluid": [{"box": box(0.0, 0.0, x_t, still), "velocity": [u_in, 0.0]},
                   {"box": box(x_t, 0.0, x_out, still),
                    "velocity": [round(plan.speed_m_per_s, 6), 0.0]}],
-        "walls": [{"block": {"box": box(floor_x0, -layers * dx, floor_x1, 0.0)}}],
+        "walls": [{"block": {"box": box(floor_x0, -layers * dx, floor_x1, 0.0),
+                             **({"velocity": [round(plan.speed_m_per_s, 6), 0.0]}
+                                if spec["flume"].get("floor", "fixed") == "belt" else {})}}],
         "bodies": [{"name": body_name, "box": box(0.0, edge, x_t, plan.body_top_z_m),
                     "layers": layers, "trim_deg": 0.0, "motion": {"velocity": [0.0, 0.0]}}],
         "open_boundaries": [

@@ -354,6 +354,20 @@ def test_radiating_flume_outflow_lies_a_wavelength_beyond_the_wake(quick):
     assert p.outflow_x_m < 0.2 * f.outflow_x_m                       # 1.09 m against 6.68 m
 
 
+def test_belt_floor_slides_at_the_stream_speed(quick):
+    # flume.floor: belt makes the floor block a belt at U (the towed tank's floor in the body's
+    # frame); the fixed floor carries no velocity
+    from sphcore.case import parse_case
+
+    _, fixed = _flume_cases(quick)
+    _, belt = _flume_cases(quick, floor="belt")
+    p = transom.plan_case(belt["FrT2.50"])
+    floor = parse_case(transom.case_yaml(p, belt["FrT2.50"])).walls[0]
+    assert floor.velocity == pytest.approx((p.speed_m_per_s, 0.0), abs=1e-6)
+    f = transom.plan_case(fixed["FrT2.50"])
+    assert parse_case(transom.case_yaml(f, fixed["FrT2.50"])).walls[0].velocity == (0.0, 0.0)
+
+
 @pytest.mark.parametrize("config, bound", [("config/config.yaml", 0.62), ("config/paper.yaml", 0.45)])
 def test_flume_share_of_the_towed_particle_steps(config, bound):
     """The cost table of both set-ups (cost.setup_table) at the same T/dx, settled wake length

@@ -54,6 +54,10 @@ properties:
                   that the long wave it reflects is back at the step after the window; radiating:
                   its level follows the outgoing long waves (Flather 1976), which leave, so it lies
                   outflow_wavelengths beyond the probed wake only"}
+      floor: {enum: [fixed, belt], default: fixed,
+              description: "fixed: the floor at rest under the stream (a flume's); belt: the floor
+                slides at U under it (a block with velocity U), as under the towed body, so that
+                no boundary layer grows on it"}
 
   resolution:
     type: object
