@@ -14,6 +14,7 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   buffer_layers: 4     # inflow and outflow buffers 4 dx deep (> 2h = 2.6 dx)
   outflow: fixed       # fixed: the still-water level held (reflection distance kept); radiating:
                        # the level follows the outgoing long waves (Flather 1976)
+  floor: fixed         # fixed: the floor at rest; belt: it slides at U (the towed tank's floor)
 
 resolution:
   # T/dx for the draft sweep. Cost grows as (T/dx)^3 and as Fr_T^6 at fixed T/dx: the

@@ -16,6 +16,9 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   outflow: fixed       # the still-water level held, the outflow far enough that the long wave
                        # it reflects is back at the step after the window (radiating: Flather
                        # 1976, the level follows the outgoing long waves; no reflection distance)
+  floor: fixed         # the floor at rest (a flume's); belt: it slides at U as the towed tank's
+                       # floor does in the body's frame (at Fr_T = 2.5 the wavelength +1.0 % of
+                       # linear theory against +5.2 % at rest; docs/verification.md)
 
 resolution:
   # flume: T/dx = 4 for the draft sweep; at Fr_T = 2.5 the flume's wavelength is 5.2 % over

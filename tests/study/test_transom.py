@@ -351,7 +351,7 @@ def test_radiating_flume_outflow_lies_a_wavelength_beyond_the_wake(quick):
         assert outlet.level == pytest.approx(p.depth_m)
         assert parse_case(transom.case_yaml(f, fixed[name])).open_boundaries[1].mean_velocity is None
     p, f = transom.plan_case(rad["FrT0.50"]), transom.plan_case(fixed["FrT0.50"])
-    assert p.outflow_x_m < 0.2 * f.outflow_x_m                       # 1.09 m against 6.68 m
+    assert p.outflow_x_m < 0.2 * f.outflow_x_m                       # x = 1.10 m against 6.675 m
 
 
 def test_belt_floor_slides_at_the_stream_speed(quick):
