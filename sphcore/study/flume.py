@@ -49,6 +49,13 @@ def reflection_arrival(distance: float, speed: float, depth: float, g: float) ->
     return math.inf if speed >= c else distance / (c + speed) + distance / (c - speed)
 
 
+def outflow_reflection(flume: dict, distance: float, speed: float, depth: float, g: float) -> float:
+    """When the outflow's reflection of the long wave is back at the step
+    (:func:`reflection_arrival`); never (inf) for a radiating outflow, which lets the long waves
+    out (to linear order)."""
+    return math.inf if radiating(flume) else reflection_arrival(distance, speed, depth, g)
+
+
 def reflection_free_distance(end: float, speed: float, depth: float, g: float) -> float:
     """The transom-outflow distance D whose long-wave reflection (:func:`reflection_arrival`) is
     back at the step at ``end``: D = end (c^2 - U^2) / (2 c), c = sqrt(g H) (0 for U >= c)."""

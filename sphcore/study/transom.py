@@ -253,9 +253,7 @@ def plan_case(spec: dict) -> CasePlan:
         u_in = F.inflow_speed(speed, depth, draft)
         flume_keys = {"setup": "flume", "inflow_speed_m_per_s": u_in, "outflow_x_m": x_out,
                       "inflow_level_z_m": F.inflow_level(speed, u_in, depth, draft, g)}
-        # a radiating outflow lets the long waves out (to linear order): no reflection comes back
-        arrival = (math.inf if F.radiating(spec["flume"]) else
-                   F.reflection_arrival(x_out - x_transom0, speed, depth, g))
+        arrival = F.outflow_reflection(spec["flume"], x_out - x_transom0, speed, depth, g)
     else:
         aft = whole_dx(fam["aft_margin_over_draft"] * draft, dx, up=True)
         fore = max(fam["fore_margin_over_depth"] * depth,
