@@ -20,11 +20,16 @@ al. 2019), on vertical lines x = x_b with the flow in +x.
   (x > x_b + layers dx) are removed.
 - A fixed level reflects a long wave that reaches it (the water behind a transom sloshes between
   the step and the outflow for as long as a run lasts). With a `mean_velocity` U as well, the
-  outflow radiates: its level is z_s + sqrt(H / g) (u_b - U), u_b the mean u of its buffer
-  particles (a depth average of the fluid's velocity at the line) and H = z_s - z[0], the
-  characteristic condition of Flather (1976, Mem. Soc. R. Sci. Liege 10:141): a long wave of
-  elevation eta carries u' = eta sqrt(g / H) and leaves through it. In a steady stream of flux
-  U H the mean velocity is U at depth H, so the level stays z_s.
+  outflow radiates: its level is z_s + (q_b - U H) / (sqrt(g H) + U), H = z_s - z[0], q_b the
+  volume flux its buffer carries out, sum_b u_b dx^2 / (layers dx) (each buffer particle stands
+  for a lattice cell dx^2, as the inflow's do; those past the buffer's end wait for the refill
+  and do not count). This is the characteristic condition of Flather
+  (1976, Mem. Soc. R. Sci. Liege 10:141) in transport form: a long wave of elevation eta
+  carries u' = eta sqrt(g / H), so in a current U its flux is q' = H u' + U eta =
+  (sqrt(g H) + U) eta, and the level the outflow holds is the wave's own: the wave leaves. In
+  the mean the outflow passes U H, the flux of a stream U over H: the form in u' alone
+  (level z_s + sqrt(H / g) (u_b - U)) would pass U times the buffer's depth, which a wave train
+  at the outflow raises or lowers (measured in the flume: docs/verification.md).
 - Walls: a wall particle gathers its dynamic-boundary density over the buffer particles too
   (`forces.interact`), so that the fluid that crosses an outflow line does not vanish from the
   support of the walls beside it (which would compress them without end). A wall particle beyond
@@ -210,7 +215,7 @@ def open_boundary_stage(F, I, table, cell_start, g, gi, prm, iprm, hdt, end_of_s
                                            I, cell_start, g, gi, prm, iprm)
                 if rho == rho:
                     F[S.RHO, i] = max(rho, rho0)
-    levels = radiating_levels(F, I, table, gmag)
+    levels = radiating_levels(F, I, table, prm)
     for i in prange(n):
         if kind[i] == S.OUTFLOW and levels[index[i]] == levels[index[i]]:
             F[S.RHO, i] = inflow_density(F[S.Z, i], levels[index[i]], rho0, b, gamma, gmag)
@@ -221,24 +226,29 @@ def open_boundary_stage(F, I, table, cell_start, g, gi, prm, iprm, hdt, end_of_s
 
 
 @njit(cache=True)
-def radiating_levels(F, I, table, gmag):
-    """The level of each radiating outflow, z_s + sqrt(H / g) (u_b - U) (Flather 1976; module
-    docstring), NaN for every other boundary (and for an outflow whose buffer is empty). A serial
-    sum in the particles' order: the same at any thread count."""
+def radiating_levels(F, I, table, prm):
+    """The level of each radiating outflow, z_s + (q_b - U H) / (sqrt(g H) + U), q_b = sum_b u_b
+    dx^2 / (layers dx) the flux of its buffer (Flather 1976 in transport form; module docstring),
+    NaN for every other boundary (and for an outflow whose buffer is empty). A serial sum in the
+    particles' order: the same at any thread count."""
     nb = table.shape[0]
     su = np.zeros(nb)
     count = np.zeros(nb)
     kind, index = I[S.KIND], I[S.BODY_INDEX]
     for i in range(F.shape[1]):
-        if kind[i] == S.OUTFLOW:
+        # past the buffer's end a particle waits for the refill to remove it: it is not in the flux
+        if kind[i] == S.OUTFLOW and F[S.X, i] <= table[index[i], B_X] + table[index[i], B_DEPTH]:
             su[index[i]] += F[S.U, i]
             count[index[i]] += 1.0
+    cell = prm[S.P_M] / prm[S.P_RHO0]                  # dx^2: the lattice cell of a particle
     levels = np.full(nb, np.nan)
     for ob in range(nb):
         u_mean = table[ob, B_UMEAN]
         if table[ob, B_KIND] == OUT and u_mean == u_mean and count[ob] > 0.0:
             z_s = table[ob, B_LEVEL]
-            levels[ob] = z_s + math.sqrt((z_s - table[ob, B_ZLO]) / gmag) * (su[ob] / count[ob] - u_mean)
+            depth = z_s - table[ob, B_ZLO]
+            flux = su[ob] * cell / table[ob, B_DEPTH]
+            levels[ob] = z_s + (flux - u_mean * depth) / (math.sqrt(abs(prm[S.P_GZ]) * depth) + u_mean)
     return levels
 
 

@@ -256,8 +256,8 @@ class OpenBoundary:
     (default z[1], its still-water level; above z[1]: a stream under a lid at z[1]); an outflow
     with a `level` has the hydrostatic pressure below it (a subcritical stream needs this
     downstream condition), without one the fluid's extrapolated density. An outflow with a level
-    and a `mean_velocity` U radiates long waves: its level follows the buffer's mean velocity u_b,
-    level + sqrt(H / g) (u_b - U) (Flather 1976; sphcore.openbc)."""
+    and a `mean_velocity` U radiates long waves: its level follows the flux q_b its buffer
+    carries, level + (q_b - U H) / (sqrt(g H) + U) (Flather 1976; sphcore.openbc)."""
 
     name: str
     kind: str

@@ -171,8 +171,8 @@ def _open_boundary_item() -> dict:
                              "pressure is extrapolated), an inflow's (default its z[1]; above z[1] "
                              "a stream under a lid at z[1])"),
              "mean_velocity": number("an outflow's mean stream velocity U [m/s], with its level: the "
-                                     "level then follows the buffer's mean velocity u_b, level + "
-                                     "sqrt(H / g) (u_b - U), so that long waves leave (Flather 1976)")}
+                                     "level then follows the buffer's flux q_b, level + (q_b - U H) / "
+                                     "(sqrt(g H) + U), so that long waves leave (Flather 1976)")}
     return mapping(props, required=("name", "kind", "x", "z"), cls=M.OpenBoundary,
                    allOf=variants("kind", OPEN_BOUNDARY_PARAMS))
 

@@ -145,26 +145,32 @@ def test_outflow_particle_takes_the_fluid_values_at_its_mirror_node():
     assert F2[S.U, 1] == pytest.approx(0.8)
 
 
-def test_radiating_outflow_level_follows_the_mean_velocity_of_its_buffer():
-    # Flather (1976): level z_s + sqrt(H / g) (u_b - U), u_b the mean u of the outflow's buffer
-    # particles, H = z_s - z[0]; here the two buffer particles mirror one fluid particle each
+def test_radiating_outflow_level_follows_the_flux_of_its_buffer():
+    # Flather (1976) in transport form: level z_s + (q_b - U H) / (sqrt(g H) + U), q_b = sum u dx^2
+    # / (layers dx) the buffer's flux, H = z_s - z[0]; a full buffer, 3 columns of 10 rows (H =
+    # 0.2 m), at U passes U H and holds z_s; 10 % faster, it raises its level by 0.1 U H / (c + U)
+    table = TABLE.copy()
+    table[1, O.B_LEVEL], table[1, O.B_UMEAN] = 0.2, 1.0
+    column = [(x, 0.01 + DX * k) for x in (0.41, 0.43, 0.45) for k in range(10)]
+    F, I, cs, g, gi, prm, iprm = _few(column, [S.OUTFLOW] * 30, [1] * 30, u=[(1.0, 0.0)] * 30)
+    assert O.radiating_levels(F, I, table, prm)[1] == pytest.approx(0.2, abs=1e-15)
+    F[S.U] = 1.1
+    assert O.radiating_levels(F, I, table, prm)[1] == pytest.approx(0.2 + 0.02 / (math.sqrt(9.81 * 0.2) + 1.0))
+    assert np.isnan(O.radiating_levels(F, I, TABLE, prm)).all()      # a fixed level: none
+    # the stage: two buffer particles take their mirrors' u (1.1, 1.3), the buffer's flux 0.016
+    # m^2/s (two particles, not a full column) sets the level, and their densities are hydrostatic
+    # below it (rho0 above)
     F, I, cs, g, gi, prm, iprm = _few([(0.385, 0.05), (0.415, 0.05), (0.385, 0.15), (0.415, 0.15)],
                                       [S.FLUID, S.OUTFLOW, S.FLUID, S.OUTFLOW], [-1, 1, -1, 1],
                                       u=[(1.1, 0.0), (0.0, 0.0), (1.3, 0.0), (0.0, 0.0)])
-    table = TABLE.copy()
-    table[1, O.B_LEVEL], table[1, O.B_UMEAN] = 0.2, 1.0
     O.open_boundary_stage(F, I, table, cs, g, gi, prm, iprm, 1e-3, False)
     F1, _ = by_pid(F, I)
     assert (F1[S.U, 1], F1[S.U, 3]) == pytest.approx((1.1, 1.3))
-    level = 0.2 + math.sqrt(0.2 / 9.81) * (1.2 - 1.0)                # 0.2286 m
+    level = 0.2 + (2.4 * DX * DX / 0.06 - 0.2) / (math.sqrt(9.81 * 0.2) + 1.0)   # 0.1234 m
+    assert O.radiating_levels(F, I, table, prm)[1] == pytest.approx(level)
     for k in (1, 3):
-        depth = level - F1[S.Z, k]
+        depth = max(level - F1[S.Z, k], 0.0)
         assert F1[S.RHO, k] == pytest.approx(1000.0 * (1 + 1000.0 * 9.81 * depth / prm[S.P_B]) ** (1 / 7))
-    assert O.radiating_levels(F, I, table, 9.81)[1] == pytest.approx(level)
-    assert np.isnan(O.radiating_levels(F, I, TABLE, 9.81)).all()    # a fixed level: none
-    # in a stream at its mean velocity the level is z_s
-    F[S.U, I[S.KIND] == S.OUTFLOW] = 1.0
-    assert O.radiating_levels(F, I, table, 9.81)[1] == 0.2
 
 
 def test_wall_beyond_a_line_takes_the_wall_density_at_its_mirror():

@@ -11,7 +11,8 @@ at 2.1 s. From 2.5 s to 4 s:
 - a fixed level reflects each wave (coefficient -1 for a pressure-release end): the channel
   still holds them, the surface's rms departure from H over the gauges 0.27 a (measured);
 - the radiating level lets them out: what stays is the reflected part (0 for a linear long wave;
-  the hump is 0.15 H high and 13 H long) and the gauge's noise: 0.085 a (measured).
+  the hump is 0.15 H high and 13 H long) and the gauge's noise: 0.087 a (measured; the level
+  in the buffer's mean velocity instead of its flux gave 0.085 a).
 Target: the radiating channel's late rms departure at most 1/2.5 of the fixed one's, and at most
 a/10.
 The radiating channel's mean level over that window is back within dx/4 of H (the hump's water has
