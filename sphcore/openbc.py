@@ -232,6 +232,9 @@ def radiating_levels(F, I, table, prm):
     NaN for every other boundary (and for an outflow whose buffer is empty). A serial sum in the
     particles' order: the same at any thread count."""
     nb = table.shape[0]
+    levels = np.full(nb, np.nan)
+    if not np.any((table[:, B_KIND] == OUT) & (table[:, B_UMEAN] == table[:, B_UMEAN])):
+        return levels                                  # no radiating outflow: no serial pass
     su = np.zeros(nb)
     count = np.zeros(nb)
     kind, index = I[S.KIND], I[S.BODY_INDEX]
@@ -241,7 +244,6 @@ def radiating_levels(F, I, table, prm):
             su[index[i]] += F[S.U, i]
             count[index[i]] += 1.0
     cell = prm[S.P_M] / prm[S.P_RHO0]                  # dx^2: the lattice cell of a particle
-    levels = np.full(nb, np.nan)
     for ob in range(nb):
         u_mean = table[ob, B_UMEAN]
         if table[ob, B_KIND] == OUT and u_mean == u_mean and count[ob] > 0.0:
