@@ -11,16 +11,20 @@
 # /etc/slurm/slurm.conf, SLURM's standard place, becomes a symlink to our slurm.conf while the
 # cluster is up (removed by `down`). It is needed because snakemake-executor-plugin-slurm-jobstep
 # strips every SLURM_* variable, SLURM_CONF included, from the environment of the `srun` it runs
-# inside each job, so srun finds the config only at the standard place. `up` refuses to run if
-# /etc/slurm/slurm.conf is a real file (a real cluster's). Client commands outside jobs work
-# with SLURM_CONF too (`env` prints it).
-# No accounting (slurmdbd) is set up: see tests/slurm/README.md for why it is not needed.
+# inside each job, so srun finds the config only at the standard place. A leftover symlink (to
+# a config this script wrote, or to nothing: a killed run's) is replaced. `up` refuses to run if
+# /etc/slurm/slurm.conf is anything else (a real cluster's), unless SLURM_TEST_DISPLACE_CONF=1
+# (a throw-away machine, as in CI): then it is moved to slurm.conf.transom-test-backup and put
+# back by `down`. Client commands outside jobs work with SLURM_CONF too (`env` prints it).
+# No accounting (slurmdbd) is set up: the executor plugin is asked to poll squeue instead of
+# sacct (README, "Tested on a real SLURM here").
 set -euo pipefail
 export PATH="$PATH:/usr/sbin:/sbin"   # the daemons
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 DIR="${SLURM_TEST_DIR:-$ROOT/results/slurm-cluster}"
 SYSCONF=/etc/slurm/slurm.conf
+BACKUP="$SYSCONF.transom-test-backup"
 PACKAGES="slurmctld slurmd slurm-client munge"
 WAIT_S="${SLURM_TEST_WAIT_S:-60}"
 
@@ -132,6 +136,42 @@ wait_pidfile() {  # FILE NAME: wait until FILE names a live process
     die "$name did not start within $WAIT_S s (see $DIR/log/)"
 }
 
+is_test_conf() {  # FILE: was FILE written by this script (its first line)?
+    [ -f "$1" ] && head -1 "$1" 2>/dev/null | grep -q '^# Written by tests/slurm/cluster.sh'
+}
+
+claim_sysconf() {  # make $SYSCONF free for our symlink (no slurm daemon runs: checked before)
+    [ -e "$SYSCONF" ] || [ -L "$SYSCONF" ] || return 0
+    local target
+    if [ -L "$SYSCONF" ]; then
+        target="$(readlink "$SYSCONF")"
+        [ "$target" = "$DIR/etc/slurm.conf" ] && return 0
+        # a test cluster of another checkout, whose run was killed before its teardown
+        # (or whose checkout is gone): a symlink to a file this script wrote, or to nothing
+        if [ ! -e "$target" ] || is_test_conf "$target"; then
+            echo "cluster.sh: $SYSCONF is a leftover symlink to $target (no slurm daemon runs): replacing it" >&2
+            rm -f "$SYSCONF"
+            return 0
+        fi
+    fi
+    if [ "${SLURM_TEST_DISPLACE_CONF:-0}" = 1 ] && [ ! -e "$BACKUP" ]; then
+        echo "cluster.sh: SLURM_TEST_DISPLACE_CONF=1: moving $SYSCONF to $BACKUP until 'down'" >&2
+        mv "$SYSCONF" "$BACKUP"
+        return 0
+    fi
+    die "$SYSCONF exists and is not this test cluster's: not touching a real SLURM set-up (on a throw-away machine, SLURM_TEST_DISPLACE_CONF=1 moves it aside until 'down')"
+}
+
+restore_sysconf() {  # put back what claim_sysconf moved aside
+    if [ -L "$SYSCONF" ] && [ "$(readlink "$SYSCONF")" = "$DIR/etc/slurm.conf" ]; then
+        rm -f "$SYSCONF"
+    fi
+    if [ -e "$BACKUP" ] && [ ! -e "$SYSCONF" ] && [ ! -L "$SYSCONF" ]; then
+        mv "$BACKUP" "$SYSCONF"
+        echo "cluster.sh: restored $SYSCONF" >&2
+    fi
+}
+
 up() {
     [ "$(id -u)" -eq 0 ] || die "must run as root (SlurmUser=root, a test cluster)"
     if [ -s "$DIR/run/slurmctld.pid" ] && kill -0 "$(cat "$DIR/run/slurmctld.pid")" 2>/dev/null; then
@@ -140,11 +180,7 @@ up() {
     if pgrep -x slurmctld >/dev/null || pgrep -x slurmd >/dev/null; then
         die "another slurmctld/slurmd runs on this machine ($(pgrep -a -d ', ' 'slurm')): stop it first"
     fi
-    if [ -e "$SYSCONF" ] || [ -L "$SYSCONF" ]; then
-        if [ "$(readlink "$SYSCONF" 2>/dev/null)" != "$DIR/etc/slurm.conf" ]; then
-            die "$SYSCONF exists and is not this test cluster's: not touching a real SLURM set-up"
-        fi
-    fi
+    claim_sysconf
     rm -rf "$DIR/state" "$DIR/run" "$DIR/log"
     mkdir -p "$DIR/etc" "$DIR/state/ctld" "$DIR/state/slurmd" "$DIR/run" "$DIR/log"
     chmod 0755 "$DIR" "$DIR/etc" "$DIR/state" "$DIR/run" "$DIR/log"
@@ -209,9 +245,7 @@ down() {
     stop_pid "$DIR/run/slurmd.pid" slurmd
     stop_pid "$DIR/run/slurmctld.pid" slurmctld
     stop_pid "$DIR/run/munged.pid" munged
-    if [ -L "$SYSCONF" ] && [ "$(readlink "$SYSCONF")" = "$DIR/etc/slurm.conf" ]; then
-        rm -f "$SYSCONF"
-    fi
+    restore_sysconf
     local left
     left="$( (pgrep -a slurm; pgrep -a munge) || true)"
     if [ -n "$left" ]; then
