@@ -15,6 +15,8 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   outflow: fixed       # fixed: the still-water level held (reflection distance kept); radiating:
                        # the level follows the outgoing long waves (Flather 1976)
   floor: fixed         # fixed: the floor at rest; belt: it slides at U (the towed tank's floor)
+  damping_rate: 0.0    # beta [1/s] of a damping zone relaxing the stream to (U, 0) from the last
+                       # gauge column to the outflow (Altomare et al. 2017); 0: none
 
 resolution:
   # T/dx for the draft sweep. Cost grows as (T/dx)^3 and as Fr_T^6 at fixed T/dx: the

@@ -7,7 +7,8 @@ r^{n+1} = r^n + dt (u^n + u^{n+1}) / 2, rho^{n+1} = rho^n (2 - eps) / (2 + eps),
 eps = -(D^{n+1/2} / rho^{n+1/2}) dt. Boundary particles integrate only their density (clamped at
 rho0 from below); bodies follow their prescribed motion. With mDBC the boundary densities are
 set from their ghost nodes before each evaluation (`mdbc`); with shifting the fluid particles are
-shifted after the corrector, by the gradient of its evaluation (`shifting`).
+shifted after the corrector, by the gradient of its evaluation (`shifting`). Damping zones relax
+the fluid's velocity at the end of each step, with either integrator (`damping`).
 
 Leapfrog (velocity Verlet in kick-drift-kick form, e.g. Monaghan 2005, Rep. Prog. Phys. 68:1703,
 section 8), reusing the rates F^n, D^n of the last step's evaluation:
@@ -29,6 +30,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .damping import damp_velocities
 from .eos import tait_sound_speed
 from .filters import filter_density
 from .forces import accept_sps_stress, interact, update_eos
@@ -43,8 +45,8 @@ from .state import (AX, AZ, BOUNDARY_MDBC, C_DT, C_DT_FIRST, C_DTLIM, C_FALLBACK
                     P_GAMMA, P_H, P_MARGIN, P_NU, P_RHO0, Q_BOUNDARY, Q_FILTER, Q_FILTER_EVERY,
                     Q_INTEGRATOR, Q_SHIFTING, Q_VISC, RHO, RHO0, SHIFTING_NONE, U, U0,
                     VISC_LAMINAR_SPS, W, W0, X, X0, Z, Z0)
-from .timers import (T_BODIES, T_CORRECTOR, T_DT, T_EOS, T_FILTER, T_INTERACT, T_MDBC, T_OPEN,
-                     T_PREDICTOR, T_SHIFTING, T_SORT, T_SPS, lap, ticks)
+from .timers import (T_BODIES, T_CORRECTOR, T_DAMPING, T_DT, T_EOS, T_FILTER, T_INTERACT, T_MDBC,
+                     T_OPEN, T_PREDICTOR, T_SHIFTING, T_SORT, T_SPS, lap, ticks)
 
 
 # particles per block of the parallel maxima of dt_limit
@@ -189,11 +191,12 @@ def evaluate(F, I, cell_start, g, gi, prm, iprm, timers):
 
 
 @njit(cache=True)
-def advance(F, I, work, cell_start, g, gi, prm, iprm, bodies, body_ref, clock, obc, timers,
-            threads, t_stop, max_steps):
+def advance(F, I, work, cell_start, g, gi, prm, iprm, bodies, body_ref, clock, obc, damping,
+            timers, threads, t_stop, max_steps):
     """Run steps of the case's integrator until clock[C_T] >= t_stop or max_steps steps; returns
     the steps taken. `obc` is the open boundaries' table (openbc.boundary_table), whose buffers
-    move with the bodies; `timers` accumulates the ticks of each phase (`timers`); `threads` is
+    move with the bodies; `damping` the damping zones' table (damping.damping_table), applied at
+    the end of each step; `timers` accumulates the ticks of each phase (`timers`); `threads` is
     numba's thread count (the sort's blocks; results do not depend on it).
 
     Always ends with the particles freshly sorted, so that the caller can sample probes with
@@ -238,6 +241,8 @@ def advance(F, I, work, cell_start, g, gi, prm, iprm, bodies, body_ref, clock, o
             t0 = ticks()
             kick(F, I, dt, rho0)
             t0 = lap(timers, T_CORRECTOR, t0)
+            damp_velocities(F, I, damping, dt)
+            t0 = lap(timers, T_DAMPING, t0)
             open_boundary_stage(F, I, obc, cell_start, g, gi, prm, iprm, 0.0, True)
             t0 = lap(timers, T_OPEN, t0)
         else:
@@ -254,6 +259,8 @@ def advance(F, I, work, cell_start, g, gi, prm, iprm, bodies, body_ref, clock, o
             t0 = ticks()
             corrector(F, I, dt, rho0)
             t0 = lap(timers, T_CORRECTOR, t0)
+            damp_velocities(F, I, damping, dt)
+            t0 = lap(timers, T_DAMPING, t0)
             if shifting:
                 shift_positions(F, I, dt, prm, iprm)
                 t0 = lap(timers, T_SHIFTING, t0)

@@ -20,6 +20,7 @@ from . import state as S
 from .case import Block, CaseError
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds, ghost_vectors
+from .damping import damping_table
 from .integrate import advance, evaluate
 from .kernels import kernel_alpha
 from .motion import body_displacement, move_bodies
@@ -147,6 +148,7 @@ class Simulation:
     work: tuple
     counts: dict
     obc: np.ndarray
+    damping: np.ndarray
     timers: np.ndarray = field(default_factory=timers.zeros)
 
     @classmethod
@@ -193,7 +195,8 @@ class Simulation:
                   bodies=bodies, body_ref=body_reference(particles), aft_points=np.array([body_aft_point(b) for b in case.bodies]
                                                      ).reshape(-1, 2),
                   cell_start=np.zeros(ncell + 1, dtype=np.int32),
-                  work=(), counts={}, obc=openbc.boundary_table(case))
+                  work=(), counts={}, obc=openbc.boundary_table(case),
+                  damping=damping_table(case))
         sim.clock[S.C_DTLIM] = np.inf
         sim.clock[S.C_NEXT_ID] = n
         del fluid
@@ -275,7 +278,8 @@ class Simulation:
         """Steps until t >= t_stop (or max_steps); returns the number of steps."""
         return int(advance(self.F, self.I, self.work, self.cell_start, self.g,
                            self.gi, self.prm, self.iprm, self.bodies, self.body_ref, self.clock,
-                           self.obc, self.timers, numba.get_num_threads(), t_stop, max_steps))
+                           self.obc, self.damping, self.timers, numba.get_num_threads(), t_stop,
+                           max_steps))
 
     def body_offset(self, b):
         """Displacement of body b at the current time."""

@@ -18,9 +18,9 @@ from numba.extending import intrinsic
 
 # the phases of a step, in the order they run (`breakdown` adds "python", the time outside them)
 PHASES = ("sort", "filter", "mdbc", "eos", "interact", "sps_accept", "dt_limit", "predictor",
-          "corrector", "shifting", "bodies", "open_boundaries")
+          "corrector", "shifting", "bodies", "open_boundaries", "damping")
 (T_SORT, T_FILTER, T_MDBC, T_EOS, T_INTERACT, T_SPS, T_DT, T_PREDICTOR, T_CORRECTOR, T_SHIFTING,
- T_BODIES, T_OPEN) = range(len(PHASES))
+ T_BODIES, T_OPEN, T_DAMPING) = range(len(PHASES))
 N_TIMERS = len(PHASES)
 
 AVAILABLE = platform.machine().lower() in ("x86_64", "amd64")

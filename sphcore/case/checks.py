@@ -3,7 +3,7 @@
 Ordered boxes and intervals, wave amplitudes below their box height, unique names, probe frames
 and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, fluid
 inside tanks, bodies clear of walls, an initial field not combined with box velocities, the
-no-slip boundary velocity only with mDBC (its ghost nodes). Each
+no-slip boundary velocity only with mDBC (its ghost nodes), damping ramps of at least dx. Each
 refusal is a one-line CaseError; a body is named bodies[i] (name).
 """
 
@@ -30,6 +30,24 @@ def check_case(case: Case) -> None:
     _check_open_boundaries(case)
     _check_boundary(case)
     _check_belts(case)
+    _check_damping_zones(case)
+
+
+def _check_damping_zones(case: Case) -> None:
+    """Named once each, a ramp of non-zero length, not on a periodic x axis (the zone would
+    have an edge inside the flow's period)."""
+    zones = case.damping_zones
+    _check_unique([d.name for d in zones], "damping_zones",
+                  lambda i, name: body_key(i, name, "damping_zones"))
+    for k, d in enumerate(zones):
+        key = body_key(k, d.name, "damping_zones")
+        if abs(d.x[1] - d.x[0]) < case.dx:
+            raise CaseError(f"{key}.x", f"its ramp [{d.x[0]:g}, {d.x[1]:g}] is shorter than dx = "
+                            f"{case.dx:g} m (a step in damping reflects waves)",
+                            "give x_start and x_full at least dx apart (a wavelength or more absorbs best)")
+        if case.periodic_x:
+            raise CaseError(key, "a damping zone needs a non-periodic x axis",
+                            "set periodic_x: false or drop the damping zones")
 
 
 def _check_belts(case: Case) -> None:

@@ -275,6 +275,19 @@ class OpenBoundary:
         return ((x0, self.z[0]), (x1, self.z[1]))
 
 
+@dataclass(frozen=True, kw_only=True)
+class DampingZone:
+    """A velocity damping zone (Altomare et al. 2017, Coastal Eng. 127:37; sphcore.damping): after
+    each step a fluid particle at x relaxes to `velocity`, u <- u_t + (u - u_t) max(0, 1 - dt beta
+    f^2), f = (x - x[0]) / (x[1] - x[0]) clamped to [0, 1]: nothing at x[0], full from x[1] on
+    (x[1] < x[0] for a zone that faces -x)."""
+
+    name: str
+    x: Point
+    beta: float = 10.0
+    velocity: Point = (0.0, 0.0)
+
+
 @dataclass(frozen=True)
 class InitialField:
     """A named analytic initial field (sphcore.initial.FIELDS) with its parameters; it sets the
@@ -317,6 +330,7 @@ class Case:
     checks: Checks = field(default_factory=Checks)
     initial: InitialField | None = None
     open_boundaries: tuple[OpenBoundary, ...] = ()
+    damping_zones: tuple[DampingZone, ...] = ()
     source_text: str = ""
 
     def __post_init__(self):

@@ -136,14 +136,14 @@ def describe(value) -> str:
 
 
 def dotted(path, raw) -> str:
-    """fluid[0].box[1] from a path; a body or an open boundary is named by index and name:
+    """fluid[0].box[1] from a path; a body, open boundary or damping zone is named by index and name:
     bodies[0] (hull).box."""
     out, node = "", raw
     for part in path:
         if isinstance(part, int):
             out += f"[{part}]"
-            if out in (f"bodies[{part}]", f"open_boundaries[{part}]") and isinstance(node, list) \
-                    and part < len(node):
+            named = (f"bodies[{part}]", f"open_boundaries[{part}]", f"damping_zones[{part}]")
+            if out in named and isinstance(node, list) and part < len(node):
                 name = node[part].get("name") if isinstance(node[part], dict) else None
                 out = M.body_key(part, name, out.split("[")[0])
         else:
@@ -277,6 +277,15 @@ def _open_boundary(d: dict) -> M.OpenBoundary:
     return M.OpenBoundary(**out)
 
 
+def _damping_zone(d: dict) -> M.DampingZone:
+    out = {**d, "x": _point(d["x"])}
+    if "beta" in d:
+        out["beta"] = float(d["beta"])
+    if "velocity" in d:
+        out["velocity"] = _point(d["velocity"])
+    return M.DampingZone(**out)
+
+
 _SECTIONS = {"eos": M.Eos, "viscosity": M.Viscosity, "density_filter": M.DensityFilter,
              "density_diffusion": M.DensityDiffusion, "boundary": M.Boundary, "shifting": M.Shifting,
              "time": M.TimeControl, "checkpoint": M.Checkpoint, "checks": M.Checks}
@@ -317,6 +326,7 @@ def build_case(raw: dict, text: str) -> M.Case:
     out["bodies"] = tuple(_body(d) for d in raw.get("bodies", ()))
     out["probes"] = tuple(_probe(d) for d in raw.get("probes", ()))
     out["open_boundaries"] = tuple(_open_boundary(d) for d in raw.get("open_boundaries", ()))
+    out["damping_zones"] = tuple(_damping_zone(d) for d in raw.get("damping_zones", ()))
     if "initial" in raw:
         params = tuple((k, float(v)) for k, v in raw["initial"].items() if k != "field")
         out["initial"] = M.InitialField(field=raw["initial"]["field"], params=params)

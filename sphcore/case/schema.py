@@ -177,6 +177,17 @@ def _open_boundary_item() -> dict:
                    allOf=variants("kind", OPEN_BOUNDARY_PARAMS))
 
 
+def _damping_zone_item() -> dict:
+    props = {"name": NAME,
+             "x": {**POINT, "description": "[x_start, x_full] [m]: no damping at x_start, full from "
+                                           "x_full on (x_full < x_start for a zone facing -x)"},
+             "beta": positive("the damping rate beta [1/s] of u <- u_t + (u - u_t)(1 - dt beta f^2) "
+                              "(Altomare et al. 2017)"),
+             "velocity": {**POINT, "description": "the velocity [u, w] the fluid relaxes to [m/s] "
+                                                  "(a stream's; default at rest)"}}
+    return mapping(props, required=("name", "x"), cls=M.DampingZone)
+
+
 def case_schema() -> dict:
     """The case-file schema as a JSON-ready dict."""
     viscosity = _model_section(
@@ -261,6 +272,8 @@ def case_schema() -> dict:
         "initial": _initial_section(),
         "open_boundaries": {"type": "array", "items": _open_boundary_item(),
                             "description": "inflow and outflow buffers (sphcore.openbc)"},
+        "damping_zones": {"type": "array", "items": _damping_zone_item(),
+                          "description": "velocity damping zones that absorb waves (sphcore.damping)"},
     }
     top = mapping(properties, required=("name", "dx", "time", "fluid"), cls=M.Case)
     return {"$schema": DRAFT, "title": "sphcore case file",

@@ -89,7 +89,10 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     floor of ``physics.boundary_layers`` wall layers under the stream and its buffers, at rest or,
     with ``flume.floor: belt``, sliding at U as the towed tank's floor does in the body's frame
     (no boundary layer grows on it: the towed tank's water is at rest on its floor); the plate
-    a body at rest (its aft face the transom); the outflow's z range up to the walls' top.
+    a body at rest (its aft face the transom); the outflow's z range up to the walls' top. With
+    ``flume.damping_rate`` beta > 0 a damping zone (sphcore.damping) relaxes the stream to (U, 0)
+    between the last gauge column (none) and the outflow line (beta): the wave train is absorbed
+    before the outflow, whose fixed level then meets a uniform stream and passes U H.
     """
     dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
     obc = int(spec["flume"]["buffer_layers"])
@@ -98,7 +101,7 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     floor_x0 = -(2 * obc + layers) * dx            # the inflow's buffer and reserve: 2 obc dx
     floor_x1 = x_out + (obc + layers) * dx
     u_in = round(plan.inflow_speed_m_per_s, 6)
-    return {
+    sections = {
         "fluid": [{"box": box(0.0, 0.0, x_t, still), "velocity": [u_in, 0.0]},
                   {"box": box(x_t, 0.0, x_out, still),
                    "velocity": [round(plan.speed_m_per_s, 6), 0.0]}],
@@ -114,3 +117,9 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
              "z": [0.0, round(plan.wall_top_z_m, 6)], "layers": obc, "level": round(still, 6),
              **({"mean_velocity": round(plan.speed_m_per_s, 6)} if radiating(spec["flume"]) else {})}],
     }
+    beta = float(spec["flume"].get("damping_rate", 0.0))
+    if beta > 0.0:
+        sections["damping_zones"] = [{"name": "outflow_damping",
+                                      "x": [round(x_t + max(plan.probe_xi_m), 6), round(x_out, 6)],
+                                      "beta": beta, "velocity": [round(plan.speed_m_per_s, 6), 0.0]}]
+    return sections

@@ -27,6 +27,23 @@ def make_case():
     return case_from
 
 
+@pytest.fixture
+def refused(tmp_path, capsys):
+    """refused(text, key, words): `sphcore check` of the case text exits 2 with one line
+    `sphcore: error: KEY: ...` that contains `words`."""
+    from sphcore.cli import main
+
+    def check(text, key, words):
+        path = tmp_path / "case.yaml"
+        path.write_text(text)
+        code = main(["check", str(path)])
+        err = capsys.readouterr().err.strip()
+        assert code == 2 and "\n" not in err, err
+        assert err.startswith(f"sphcore: error: {key}: "), err
+        assert words in err, err
+    return check
+
+
 @pytest.fixture(autouse=True)
 def numba_threads():
     """Put numba's thread count back after each test."""

@@ -9,7 +9,6 @@ import pytest
 from sphcore import openbc as O
 from sphcore import state as S
 from sphcore.case import parse_case
-from sphcore.cli import main
 from sphcore.eos import hydrostatic_density
 from sphcore.neighbours import SORTED_F_ROWS, counting_sort, make_grid
 from sphcore.probes import line_fluxes
@@ -229,69 +228,59 @@ def test_flux_of_a_uniform_stream_on_the_lattice_is_exact():
     assert line_fluxes(np.array([0.05]), 0.0, 0.1, DX, F, I, 0.4)[0] == pytest.approx(0.7 * 0.1, rel=1e-12)
 
 
-def _check_error(tmp_path, capsys, text, key, words):
-    path = tmp_path / "case.yaml"
-    path.write_text(text)
-    code = main(["check", str(path)])
-    err = capsys.readouterr().err.strip()
-    assert code == 2 and "\n" not in err, err
-    assert err.startswith(f"sphcore: error: {key}: "), err
-    assert words in err, err
-
-
-def test_inflow_that_overlaps_a_wall_is_refused(tmp_path, capsys):
+def test_inflow_that_overlaps_a_wall_is_refused(refused):
     text = STREAM.replace("[[-0.2, -0.06], [0.6, 0.0]]", "[[-0.2, -0.06], [0.6, 0.02]]")
-    _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).z", "overlaps walls[0].block")
+    refused(text, "open_boundaries[0] (inlet).z", "overlaps walls[0].block")
 
 
-def test_buffer_that_overlaps_another_is_refused(tmp_path, capsys):
+def test_buffer_that_overlaps_another_is_refused(refused):
     text = STREAM.replace("{box: [[0.0, 0.0], [0.4, 0.1]], velocity: [1.0, 0.0]}",
                           "{box: [[0.0, 0.0], [0.1, 0.1]], velocity: [1.0, 0.0]}")
     text = text.replace("kind: outflow, x: 0.4,", "kind: outflow, x: 0.1,") + \
         "  - {name: outlet2, kind: outflow, x: 0.14, z: [0.0, 0.3], layers: 3}\n"
-    _check_error(tmp_path, capsys, text, "open_boundaries[2] (outlet2).x",
+    refused(text, "open_boundaries[2] (outlet2).x",
                  "overlaps the buffer of open_boundaries[1] (outlet)")
 
 
-def test_outflow_upstream_of_its_inflow_is_refused(tmp_path, capsys):
+def test_outflow_upstream_of_its_inflow_is_refused(refused):
     text = STREAM.replace("{box: [[0.0, 0.0], [0.4, 0.1]], velocity: [1.0, 0.0]}",
                           "{box: [[0.2, 0.0], [0.4, 0.1]], velocity: [1.0, 0.0]}")
     text = text.replace("kind: inflow, x: 0.0,", "kind: inflow, x: 0.2,").replace(
         "kind: outflow, x: 0.4,", "kind: outflow, x: -0.1,")
-    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).x", "lies upstream of the inflow")
+    refused(text, "open_boundaries[1] (outlet).x", "lies upstream of the inflow")
 
 
-def test_zero_layers_are_refused(tmp_path, capsys):
+def test_zero_layers_are_refused(refused):
     text = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [1.0, 0.0], layers: 0}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).layers", "must be an integer >= 1")
+    refused(text, "open_boundaries[0] (inlet).layers", "must be an integer >= 1")
 
 
-def test_too_few_layers_for_the_kernel_support_are_refused(tmp_path, capsys):
+def test_too_few_layers_for_the_kernel_support_are_refused(refused):
     text = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [1.0, 0.0], layers: 2}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).layers", "kernel support")
+    refused(text, "open_boundaries[0] (inlet).layers", "kernel support")
 
 
-def test_outflow_level_outside_its_z_range_is_refused(tmp_path, capsys):
+def test_outflow_level_outside_its_z_range_is_refused(refused):
     text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, level: 0.5}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).level", "outside its z range")
+    refused(text, "open_boundaries[1] (outlet).level", "outside its z range")
 
 
-def test_inflow_level_below_its_top_row_is_refused(tmp_path, capsys):
+def test_inflow_level_below_its_top_row_is_refused(refused):
     text = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [1.0, 0.0], layers: 3, level: 0.05}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).level", "below its z[1]")
+    refused(text, "open_boundaries[0] (inlet).level", "below its z[1]")
 
 
-def test_inflow_velocity_out_of_the_domain_is_refused(tmp_path, capsys):
+def test_inflow_velocity_out_of_the_domain_is_refused(refused):
     text = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [-1.0, 0.0], layers: 3}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[0] (inlet).velocity", "points out of the domain")
+    refused(text, "open_boundaries[0] (inlet).velocity", "points out of the domain")
 
 
-def test_radiating_outflow_without_a_level_is_refused(tmp_path, capsys):
+def test_radiating_outflow_without_a_level_is_refused(refused):
     text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, mean_velocity: 1.0}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).mean_velocity", "needs a level")
+    refused(text, "open_boundaries[1] (outlet).mean_velocity", "needs a level")
 
 
-def test_radiating_outflow_with_a_negative_mean_velocity_is_refused(tmp_path, capsys):
+def test_radiating_outflow_with_a_negative_mean_velocity_is_refused(refused):
     text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, level: 0.1, "
                           "mean_velocity: -1.0}")
-    _check_error(tmp_path, capsys, text, "open_boundaries[1] (outlet).mean_velocity", "points into the domain")
+    refused(text, "open_boundaries[1] (outlet).mean_velocity", "points into the domain")

@@ -368,6 +368,23 @@ def test_belt_floor_slides_at_the_stream_speed(quick):
     assert parse_case(transom.case_yaml(f, fixed["FrT2.50"])).walls[0].velocity == (0.0, 0.0)
 
 
+def test_flume_damping_zone_ramps_from_the_gauge_to_the_outflow(quick):
+    # flume.damping_rate beta > 0: a damping zone relaxes the stream to (U, 0) from the last gauge
+    # column (none) to the outflow line (beta); without it the case has no zone
+    from sphcore.case import parse_case
+
+    _, plain = _flume_cases(quick)
+    _, damped = _flume_cases(quick, damping_rate=10.0)
+    p = transom.plan_case(damped["FrT2.50"])
+    zone, = parse_case(transom.case_yaml(p, damped["FrT2.50"])).damping_zones
+    assert zone.x == (pytest.approx(p.x_transom0_m + p.probe_xi_m[-1], abs=1e-6),
+                      pytest.approx(p.outflow_x_m, abs=1e-6))
+    assert zone.beta == 10.0 and zone.velocity == pytest.approx((p.speed_m_per_s, 0.0), abs=1e-6)
+    f = transom.plan_case(plain["FrT2.50"])
+    assert f.outflow_x_m == p.outflow_x_m
+    assert parse_case(transom.case_yaml(f, plain["FrT2.50"])).damping_zones == ()
+
+
 @pytest.mark.parametrize("config, bound", [("config/config.yaml", 0.62), ("config/paper.yaml", 0.45)])
 def test_flume_share_of_the_towed_particle_steps(config, bound):
     """The cost table of both set-ups (cost.setup_table) at the same T/dx, settled wake length

@@ -54,6 +54,10 @@ properties:
                   that the long wave it reflects is back at the step after the window; radiating:
                   its level follows the outgoing long waves (Flather 1976), which leave, so it lies
                   outflow_wavelengths beyond the probed wake only"}
+      damping_rate: {type: number, minimum: 0, default: 0,
+                     description: "beta [1/s] of a damping zone (Altomare et al. 2017) that relaxes
+                       the stream to (U, 0) from the last gauge column (none) to the outflow line
+                       (beta), absorbing the wave train; 0: no zone"}
       floor: {enum: [fixed, belt], default: fixed,
               description: "fixed: the floor at rest under the stream (a flume's); belt: the floor
                 slides at U under it (a block with velocity U), as under the towed body, so that
