@@ -31,8 +31,7 @@ from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUS
                     VELOCITY_WALL, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
 from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
                     convective_dt_term, density_diffusion, hydrostatic_density_difference,
-                    laminar_viscosity, pair_reciprocals, position_divergence,
-                    pressure_acceleration, sps_stress,
+                    laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
                     sps_stress_divergence, velocity_gradient)
 
 
@@ -95,8 +94,8 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 fac = kernel_f(kernel, math.sqrt(r2), h, kalpha)
                 du, dw = ui - u[j], wi - w[j]
                 rhoj = rho[j]
-                rsum, re = rhoi + rhoj, r2 + eta2
-                inv_rhoj, inv_re, inv_rsum = pair_reciprocals(rhoj, re, rsum)
+                inv_rhoj = 1.0 / rhoj
+                inv_re = 1.0 / (r2 + eta2)
                 udotr = du * dx + dw * dz
                 duv, dwv = du, dw  # the velocity difference of the viscous terms
                 if mirrored and not (fluid_i and fluid_j):
@@ -111,12 +110,12 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 if artificial:
                     if udotr < 0.0:
                         csj = tait_sound_speed(rhoj, rho0, c0, gamma)
-                        vx, vz = artificial_viscosity(mf, alpha, csi, csj, h, udotr, inv_re,
-                                                      inv_rsum, dx, dz)
+                        vx, vz = artificial_viscosity(mf, alpha, csi, csj, h, udotr, inv_re, rhoi,
+                                                      rhoj, dx, dz)
                         ax -= vx
                         az -= vz
                 else:
-                    vx, vz = laminar_viscosity(mf, nu, r2, inv_re, inv_rsum, duv, dwv)
+                    vx, vz = laminar_viscosity(mf, nu, r2, inv_re, rhoi, rhoj, duv, dwv)
                     ax += vx
                     az += vz
                 if sps:

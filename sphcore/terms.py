@@ -26,28 +26,19 @@ def pressure_acceleration(mf, prho2_i, prho2_j, dx, dz):
 
 
 @njit(cache=True, inline="always")
-def pair_reciprocals(rho_j, re, rsum):
-    """(1 / rho_j, 1 / re, 1 / rsum) by one division, re = r^2 + eta^2, rsum = rho_i + rho_j:
-    the pair loop's three reciprocals (a division costs several multiplications)."""
-    d = 1.0 / (rho_j * re * rsum)
-    return re * rsum * d, rho_j * rsum * d, rho_j * re * d
-
-
-@njit(cache=True, inline="always")
-def laminar_viscosity(mf, nu, r2, inv_re, inv_rsum, du, dw):
+def laminar_viscosity(mf, nu, r2, inv_re, rho_i, rho_j, du, dw):
     """du_i/dt term m_j 4 nu (r_ij . nabla_i W_ij) u_ij / ((rho_i + rho_j)(r^2 + eta^2))
-    (Lo & Shao 2002; paper Eq. 15); inv_rsum = 1 / (rho_i + rho_j)."""
-    lam = mf * 4.0 * nu * r2 * inv_re * inv_rsum
+    (Lo & Shao 2002; paper Eq. 15)."""
+    lam = mf * 4.0 * nu * r2 * inv_re / (rho_i + rho_j)
     return lam * du, lam * dw
 
 
 @njit(cache=True, inline="always")
-def artificial_viscosity(mf, alpha, c_i, c_j, h, udotr, inv_re, inv_rsum, dx, dz):
+def artificial_viscosity(mf, alpha, c_i, c_j, h, udotr, inv_re, rho_i, rho_j, dx, dz):
     """-(du_i/dt) term m_j Pi_ij nabla_i W_ij for approaching pairs (u_ij . r_ij < 0; the caller
     tests it), Pi_ij = -alpha (c_i + c_j) mu_ij / (rho_i + rho_j), mu_ij = h u_ij . r_ij /
-    (r^2 + eta^2) (Monaghan 1992, with mean sound speed and density written as sums);
-    inv_rsum = 1 / (rho_i + rho_j)."""
-    piv = -alpha * (c_i + c_j) * h * udotr * inv_re * inv_rsum
+    (r^2 + eta^2) (Monaghan 1992, with mean sound speed and density written as sums)."""
+    piv = -alpha * (c_i + c_j) * h * udotr * inv_re / (rho_i + rho_j)
     return mf * piv * dx, mf * piv * dz
 
 
