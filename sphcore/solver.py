@@ -18,9 +18,9 @@ from numba import njit
 from . import initial, openbc, timers
 from . import state as S
 from .case import Block, CaseError
+from .damping import damping_table
 from .eos import hydrostatic_density, sound_speed_c0, tait_b
 from .geometry import body_aft_point, build_particles, domain_bounds, ghost_vectors
-from .damping import damping_table
 from .integrate import advance, evaluate
 from .kernels import kernel_alpha
 from .motion import body_displacement, move_bodies

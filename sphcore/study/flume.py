@@ -91,8 +91,9 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     (no boundary layer grows on it: the towed tank's water is at rest on its floor); the plate
     a body at rest (its aft face the transom); the outflow's z range up to the walls' top. With
     ``flume.damping_rate`` beta > 0 a damping zone (sphcore.damping) relaxes the stream to (U, 0)
-    between the last gauge column (none) and the outflow line (beta): the wave train is absorbed
-    before the outflow, whose fixed level then meets a uniform stream and passes U H.
+    between the last gauge column (none) and the outflow line (beta), to absorb the wave train
+    before the outflow (a trial: at Fr_T = 2.5 it neither steadied the wake nor held the mass,
+    docs/verification.md).
     """
     dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
     obc = int(spec["flume"]["buffer_layers"])
