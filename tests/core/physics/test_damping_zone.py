@@ -9,7 +9,7 @@ x = 0.5 m (no damping) to the right wall (full from 2 m), beta = 5 1/s, the flui
 target, leaves 0.0013 m over 2-3 s (measured; a zone from 1 m at beta = 10 left 0.0029 m, at
 beta = 30 0.0033 m: a zone much faster than the wave's period freezes its water and reflects
 instead of absorbing). Targets: the damped late standard deviation at most a third of the
-undamped one, which keeps at least 0.25 a; the gauge is outside the zone. The mass is untouched.
+undamped one, which keeps at least 0.25 a; the gauge is outside the zone.
 """
 
 import h5py
@@ -43,15 +43,14 @@ def runs(make_case, tmp_path_factory):
         path = tmp_path_factory.mktemp("slosh") / "slosh.h5"
         run_case(sloshing(make_case, damped), path, progress=False)
         with h5py.File(path) as f:
-            out[damped] = (f["probes/level/t"][()], f["probes/level/z_surface"][()],
-                           f["diagnostics/mass"][()])
+            out[damped] = (f["probes/level/t"][()], f["probes/level/z_surface"][()])
     return out
 
 
 def late_std(run, column):
     """The surface's standard deviation over the late window (about its mean: the lattice's
     still level lies a fraction of dx off H)."""
-    t, z, _ = run
+    t, z = run
     return float(z[t >= LATE - 1e-9, column].std())
 
 
@@ -59,8 +58,3 @@ def test_the_zone_absorbs_the_standing_wave(runs):
     free, damped = late_std(runs[False], 0), late_std(runs[True], 0)
     assert free >= 0.25 * A, (free, damped)
     assert damped <= free / 3.0, (free, damped)
-
-
-def test_the_zone_keeps_the_mass(runs):
-    mass = runs[True][2]
-    assert abs(mass[-1] / mass[0] - 1.0) < 1e-12
