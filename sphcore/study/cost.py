@@ -16,6 +16,7 @@ import yaml
 
 from sphcore.study.transom import (CasePlan, case_yaml, flume_spec, plan_case, still_cases,
                                    study_cases)
+from sphcore.study.waves import startup_transient
 
 
 def particle_counts(plan: CasePlan, spec: dict) -> dict:
@@ -37,6 +38,13 @@ def estimated_steps(plan: CasePlan, cfl: float = 0.2) -> int:
     (FrT1.50: 6333 steps, FrL2.85_trim4.0: 11117 steps, within 4%)."""
     dt = cfl * plan.h_m / (1.05 * plan.c0_m_per_s + 2.5 * plan.speed_m_per_s)
     return int(math.ceil(plan.end_s / dt))
+
+
+def transient_period(plan: CasePlan) -> float:
+    """The period [s] of the case's start-up transient (sphcore.study.waves.startup_transient),
+    with g = U^2 / (Fr_H^2 H) from the plan; NaN where U >= sqrt(g H)."""
+    g = plan.speed_m_per_s**2 / (plan.depth_froude**2 * plan.depth_m)
+    return startup_transient(plan.speed_m_per_s, plan.depth_m, g)[2]
 
 
 def window_flags(plan: CasePlan, analysis: dict) -> str:
@@ -68,6 +76,7 @@ def estimate(spec: dict, rate: float = 0.9e6, analysis: dict | None = None) -> d
             "depth_froude": plan.depth_froude, "tank_length_m": plan.tank_length_m,
             "fore_m": plan.fore_margin_m, "window_start_s": plan.window_start_s,
             "end_s": plan.end_s, "reflection_s": plan.reflection_arrival_s,
+            "transient_s": transient_period(plan),
             "samples": plan.window_samples, "window_T_over_U": plan.window_T_over_U,
             "steps": steps, "cost_s": n * steps / rate,
             "below_target": window_flags(plan, analysis) if analysis else ""}
@@ -147,7 +156,9 @@ def main(argv=None):
         print(table.round(3).to_string(index=False))
     print("reflection_s: the bow's surge, reflected off the fore wall at sqrt(gH), reaches the "
           "transom (inf: U >= sqrt(gH), none runs ahead); below_target: the window misses "
-          "analysis.min_samples / min_window_T_over_U or holds the reflection")
+          "analysis.min_samples / min_window_T_over_U or holds the reflection; transient_s: "
+          "period of the start-up transient that decays only as t^-1/2 (waves with c_g = U; "
+          "nan: U >= sqrt(gH), none)")
     print(f"total estimated cost: {table.cost_s.sum():.0f} s at {args.rate:.2g} particle-steps/s; "
           f"largest case {table.cost_s.max():.0f} s")
     both = setup_table(config, args.rate)

@@ -286,7 +286,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     RMS below the noise floor, window below its targets, the fore wall's reflection inside it,
     a cavity under the hull's bottom (:func:`bottom_cavity`).
     """
-    from sphcore.study.cost import window_flags
+    from sphcore.study.cost import transient_period, window_flags
 
     T, dx = plan.draft_m, plan.dx_m
     xi = profile["xi_m"].to_numpy(float)
@@ -307,6 +307,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     wet = transom_is_wet(first, T, analysis["wet_tolerance_over_dx"] * dx)
     in_window = force["in_window"].astype(bool).to_numpy()
     window = window_flags(plan, analysis)
+    transient = transient_period(plan)
     cavity = bottom_cavity(run.get("bottom_gap_m"))
     flags = (_flag(stat["stationary"] is False, "non-stationary")
              + _flag(below, "below noise floor") + ([window] if window else [])
@@ -326,6 +327,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "window_start_s": plan.window_start_s, "window_end_s": plan.end_s,
         "window_samples": int(run["window_samples"]), "window_T_over_U": plan.window_T_over_U,
         "reflection_arrival_s": plan.reflection_arrival_s,
+        "transient_period_s": transient, "window_over_transient_period": plan.window_s / transient,
         "max_rms": peak, "max_rms_cm": peak * T * 100.0, "max_rms_xi_m": where,
         "max_rms_detrended": detrended, "max_rms_detrended_cm": detrended * T * 100.0,
         "max_rms_detrended_xi_m": where_d,

@@ -1,8 +1,8 @@
 """Linear wave theory and Froude scaling of the transom study: speeds from Froude numbers, the
 finite-depth wave that travels at the towing speed (U^2 = (g/k) tanh kH, e.g. Lighthill 1978,
 "Waves in fluids", section 3.2), its group velocity, the linear dry-transom profile and slope
-(docs/design.md section 3), and the arrival of the bow's start-up surge reflected off the fore
-wall as a long wave at sqrt(g H)."""
+(docs/design.md section 3), the arrival of the bow's start-up surge reflected off the fore
+wall as a long wave at sqrt(g H), and the start-up transient that outlives the settling."""
 
 from __future__ import annotations
 
@@ -78,6 +78,29 @@ def group_velocity_ratio(kh: float) -> float:
     if kh > 20.0:
         return 0.5
     return 0.5 * (1.0 + 2.0 * kh / math.sinh(2.0 * kh))
+
+
+def startup_transient(speed: float, depth: float, g: float = 9.81) -> tuple:
+    """(k [1/m], Omega [rad/s], period 2 pi / Omega [s]) of the wave that a body started at t = 0
+    leaves behind it longest: the one whose group velocity equals U, c_g(k) = U, so that its
+    energy stays at the body (linear theory: stationary phase of the transient at a fixed
+    distance behind the body, which decays only as t^-1/2). In the body's frame it oscillates at
+    Omega = omega(k) - U k, omega^2 = g k tanh(kH). Deep water: k = g / (4 U^2), Omega = g / (4 U).
+    c_g falls from sqrt(g H) at k -> 0, so there is none (NaNs) for U >= sqrt(g H): every
+    transient is swept downstream (docs/verification.md, "The start-up transient")."""
+    if speed >= math.sqrt(g * depth):
+        return math.nan, math.nan, math.nan
+
+    def group_velocity(k):
+        return group_velocity_ratio(k * depth) * math.sqrt(g * math.tanh(k * depth) / k)
+
+    lo, hi = 1e-9 / depth, 10.0 * g / speed**2  # c_g(hi) < c(hi) < U / 3: bracketed
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        lo, hi = (mid, hi) if group_velocity(mid) > speed else (lo, mid)
+    k = math.sqrt(lo * hi)
+    omega = math.sqrt(g * k * math.tanh(k * depth)) - speed * k
+    return k, omega, 2.0 * math.pi / omega
 
 
 def linear_profile(xi, draft: float, speed: float, tau_rad: float = 0.0, g: float = 9.81):
