@@ -99,6 +99,9 @@ fr_t:                       # the draft-Froude sweep (paper section 6)
   window_wavelengths: 0.3   # analysis window: the time to travel 0.3 wavelength ...
   min_window_body_lengths: 1.0 # ... and at least one body length = 20 T (slow cases:
                             # the analysis.min_window_T_over_U target)
+  window_transient_periods: 0 # 0: off; n > 0: the window is at least n periods of the start-up
+                            # transient, the wave with c_g = U that decays as t^-1/2 (9.0 s at
+                            # Fr_T 2.5 in the flume; plan column transient_s; docs/verification.md)
   ramp_acceleration_over_g: 1.0 # smooth start, peak acceleration ~ g (ramp time U / g)
   aft_margin_over_draft: 4.0 # room behind the transom at t = 0 (> 2h + wall layers)
   fore_margin_over_depth: 0.5 # bow to end wall at t_end: half a depth (Fr_H < 1: no steady

@@ -26,6 +26,13 @@ def still_name(dx_m: float) -> str:
     return f"Still_dx{1e3 * float(dx_m):.3f}mm"
 
 
+def case_name(family: str, froude: float, trim_deg: float, dx_m: float) -> str:
+    """The name of a case of ``family`` ("fr_t", "fr_l" or "still")."""
+    if family == "fr_t":
+        return fr_t_name(froude)
+    return fr_l_name(froude, trim_deg) if family == "fr_l" else still_name(dx_m)
+
+
 def parse_name(name: str) -> dict:
     """'FrT1.50' -> {family: fr_t, froude: 1.5}; 'FrL2.85_trim4.0' -> {..., trim_deg: 4.0};
     'Still_dx25.000mm' -> {family: still, dx_m: 0.025}."""

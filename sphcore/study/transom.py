@@ -11,7 +11,8 @@ workflow/schemas/config.schema.yaml) and the physics of the transom wave (docs/d
   the group velocity c_g = n U, n = (1 + 2kH / sinh 2kH) / 2 (n = 1/2 in deep water), so the
   wave train behind the body is established over (1 - n) times the distance travelled;
 * run time: the body travels until the probed wake (``probe_wavelengths`` wavelengths behind
-  the transom) is settled, then for the analysis window;
+  the transom) is settled, then for the analysis window, which ``window_transient_periods`` > 0
+  stretches to whole periods of the start-up transient (:func:`startup_transient`);
 * tank length: aft margin + body + distance travelled + fore margin, the fore margin long enough
   that the bow's start-up surge, reflected off the fore wall as a long wave at sqrt(g H), reaches
   the transom only after the window (:func:`reflection_arrival`);
@@ -45,10 +46,11 @@ from sphcore.registry import SCHEME
 
 from .config import scheme_sections, scheme_value
 from .lattice import MAX_DRAFT_ROUNDING, draft_rounding, whole_dx  # noqa: F401
-from .names import fr_l_name, fr_t_name, parse_name, still_name  # noqa: F401
+from .names import case_name, fr_l_name, fr_t_name, parse_name, still_name  # noqa: F401
 from .waves import (deep_water_wavelength, depth_for_depth_froude, depth_froude,  # noqa: F401
                     finite_depth_wavenumber, froude_speed, group_velocity_ratio, linear_profile,
-                    linear_wave_slope, reflection_arrival, reflection_free_fore_margin)
+                    linear_wave_slope, reflection_arrival, reflection_free_fore_margin,
+                    startup_transient)
 
 BODY_NAME = "hull"
 SURFACE_PROBE = "wake"
@@ -237,6 +239,9 @@ def plan_case(spec: dict) -> CasePlan:
     ramp = 0.0 if flume else speed / (fam["ramp_acceleration_over_g"] * g)
     probe_len, settle_travel, window_travel, settled = _travels(family, fam, draft, body_l,
                                                                 wavelength, n)
+    periods = fam.get("window_transient_periods", 0.0) if family == "fr_t" else 0.0
+    if periods > 0.0:   # whole periods of the start-up transient (waves.startup_transient)
+        window_travel = max(window_travel, periods * speed * startup_transient(speed, depth, g)[2])
     # distance travelled by time t >= ramp is U (t - ramp/2) (sphcore.motion)
     window_start = max(0.5 * ramp + settle_travel / speed, ramp)
     end = window_start + window_travel / speed
@@ -281,12 +286,7 @@ def plan_case(spec: dict) -> CasePlan:
     window = end - window_start
     c0 = phys["coef_sound"] * max(math.sqrt(g * depth), flume_keys.get("inflow_speed_m_per_s",
                                                                         speed))
-    if family == "fr_t":
-        name = fr_t_name(froude)
-    elif family == "fr_l":
-        name = fr_l_name(froude, spec["trim_deg"])
-    else:
-        name = still_name(dx)
+    name = case_name(family, froude, spec["trim_deg"], dx)
     return CasePlan(
         name=name, family=family, froude_t=speed / math.sqrt(g * draft),
         froude_l=speed / math.sqrt(g * body_l), speed_m_per_s=speed, draft_m=draft,

@@ -71,3 +71,26 @@ def test_pressure_patch_started_from_rest_oscillates_at_the_period():
     mid = 0.5 * (tt[cross[:-1]] + tt[cross[1:]])
     scaled = amp * np.sqrt(mid)  # constant for a t^-1/2 decay (1.08-1.28 here), amp 0.33 -> 0.14
     assert amp[-1] < 0.5 * amp[0] and scaled.max() / scaled.min() < 1.25
+
+
+def test_plan_window_of_whole_transient_periods():
+    """fr_t.window_transient_periods = n stretches each Fr_T window to n periods (never shortens
+    it) and leaves its start; the default 0 leaves the plan as it was."""
+    from pathlib import Path
+
+    from sphcore.study import transom
+    from sphcore.study.config import load_config
+    from sphcore.study.cost import transient_period
+
+    config = load_config(Path(__file__).resolve().parents[2] / "config/flume.yaml")
+    base = {k: transom.plan_case(s) for k, s in transom.study_cases(config).items()}
+    config["fr_t"]["window_transient_periods"] = 1.0
+    for name, spec in transom.study_cases(config).items():
+        p, q = transom.plan_case(spec), base[name]
+        assert p.window_start_s == q.window_start_s
+        if p.family != "fr_t":
+            assert p == q
+            continue
+        assert p.window_s == pytest.approx(max(q.window_s, transient_period(p)), rel=1e-12)
+    assert transient_period(base["FrT2.50"]) == pytest.approx(9.003, abs=1e-3)
+    assert base["FrT2.50"].window_s < 0.1 * transient_period(base["FrT2.50"])

@@ -205,6 +205,9 @@ properties:
       min_settle_body_lengths: {$ref: "#/$defs/non_negative"}
       window_wavelengths: {$ref: "#/$defs/positive"}
       min_window_body_lengths: {$ref: "#/$defs/non_negative"}
+      window_transient_periods: {type: number, minimum: 0, default: 0,
+                                 description: "window at least this many periods of the start-up
+                                   transient (sphcore.study.waves.startup_transient); 0: off"}
       ramp_acceleration_over_g: {$ref: "#/$defs/positive"}
       aft_margin_over_draft: {type: number, minimum: 1}
       fore_margin_over_depth: {$ref: "#/$defs/non_negative"}
