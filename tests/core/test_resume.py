@@ -279,12 +279,17 @@ def test_open_boundaries_interrupted_and_resumed_are_bitwise_identical(tmp_path)
     equals the uninterrupted run."""
     case = parse_case(STREAM)
     ref = tmp_path / "ref.h5"
+    t0 = time.perf_counter()
     run_case(case, ref, threads=2, progress=False)
+    # slices of an eighth of the uninterrupted run (at least 0.2 s): about 8 stops on any machine
+    # (a fixed 0.2 s needed over 60 slices on a slow, shared 2-core machine)
+    slice_s = max(0.2, (time.perf_counter() - t0) / 8.0)
     out = tmp_path / "stopped.h5"
     stops = 0
-    for attempt in range(60):
+    for attempt in range(200):
         try:
-            run_case(case, out, threads=2, progress=False, resume=attempt > 0, max_wall_time_s=0.2)
+            run_case(case, out, threads=2, progress=False, resume=attempt > 0,
+                     max_wall_time_s=slice_s)
             break
         except RunInterrupted:
             stops += 1
