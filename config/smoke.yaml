@@ -46,6 +46,7 @@ analysis:                   # sphcore.study.metrics, over the settled window
   noise_floor_factor: 2.0   # max RMS below 2x the still-water floor: "below noise floor"
   max_bottom_cavity_over_T: 0.5 # "hull-bottom cavity": the gap under the bottom varies
                             # along it by > T/2 (the flow left the bow corner)
+  max_level_change_over_T: 0.1 # "fluid lost"/"gained": the open boundaries moved the mean level by > 0.1 T
 
 noise_floor:                # still-water run per resolution (same dx, gauge, samples): the gauge's
                             # RMS without a wake (sphcore.study.transom.still_cases)

@@ -130,11 +130,15 @@ def check_config(config: dict, schema: dict | None = None) -> dict:
 
 def _fill_defaults(config: dict, schema: dict) -> None:
     """The schema's defaults of the optional ``setup`` and ``flume`` keys (towed; the flume's
-    geometry), so that every reader of the config finds them."""
+    geometry) and of the optional ``analysis`` keys, so that every reader of the config finds
+    them."""
     props = schema["properties"]
     config.setdefault("setup", props["setup"]["default"])
     given = config.get("flume") or {}
     config["flume"] = {k: given.get(k, v["default"]) for k, v in props["flume"]["properties"].items()}
+    for k, v in props["analysis"]["properties"].items():
+        if "default" in v:
+            config["analysis"].setdefault(k, v["default"])
 
 
 def _check_study(study) -> None:

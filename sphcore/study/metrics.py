@@ -284,8 +284,10 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     ``floor_m`` the gauge's noise floor at the case's resolution (:func:`noise_floor`). The
     column ``flags`` lists, separated by "; ", what limits the row: non-stationary window, max
     RMS below the noise floor, window below its targets, the fore wall's reflection inside it,
-    a cavity under the hull's bottom (:func:`bottom_cavity`).
+    a cavity under the hull's bottom (:func:`bottom_cavity`), fluid lost or gained through open
+    boundaries by more than a mean level of ``max_level_change_over_T`` T (sphcore.study.balance).
     """
+    from sphcore.study.balance import fluid_balance
     from sphcore.study.cost import transient_period, window_flags
 
     T, dx = plan.draft_m, plan.dx_m
@@ -309,9 +311,12 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     window = window_flags(plan, analysis)
     transient = transient_period(plan)
     cavity = bottom_cavity(run.get("bottom_gap_m"))
+    balance = fluid_balance(plan, run)
+    level, limit = balance["mean_level_change_over_T"], analysis["max_level_change_over_T"]
     flags = (_flag(stat["stationary"] is False, "non-stationary")
              + _flag(below, "below noise floor") + ([window] if window else [])
-             + _flag(cavity > analysis["max_bottom_cavity_over_T"] * T, "hull-bottom cavity"))
+             + _flag(cavity > analysis["max_bottom_cavity_over_T"] * T, "hull-bottom cavity")
+             + _flag(level < -limit, "fluid lost") + _flag(level > limit, "fluid gained"))
     drag = mean_drag(force["t_s"], force["fx_N_per_m"], in_window)
     lift = mean_lift(force["fz_N_per_m"], in_window)
     return {
@@ -337,6 +342,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "below_noise_floor": {True: "yes", False: "no", None: "unknown"}[below],
         "flags": "; ".join(flags),
         "bottom_cavity_m": cavity, "bottom_cavity_over_T": cavity / T,
+        **balance, "wake_mean_over_T": first if math.isnan(first) else float(np.nanmean(zeta)) / T,
         "first_crest_zeta_m": crest["crest_zeta"],
         "first_crest_over_T": crest["crest_zeta"] / T,
         "first_crest_xi_m": crest["crest_xi"],

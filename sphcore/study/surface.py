@@ -10,9 +10,11 @@ the still-water line, Z_FS - Z_T = surface above the transom's lower edge, as th
 * force.csv          t_s, fx_N_per_m, fz_N_per_m, drag_N_per_m, in_window
 * snapshot.csv       one particle snapshot in the window, near the body: t_s, xi_m, z_minus_z_t_m,
                      u_m_per_s, w_m_per_s, speed_m_per_s, kind
-* run.json           the result's /meta (without the case text), the snapshot time and
+* run.json           the result's /meta (without the case text), the snapshot time,
                      bottom_gap_m: the window's mean gap under the body's bottom, per tenth of
-                     its length from the bow (:func:`bottom_gaps`)
+                     its length from the bow (:func:`bottom_gaps`), rho0 and fluid_mass_kg_per_m:
+                     the fluid's mass at t = 0, the window's start and its end (the
+                     diagnostics' series, linearly interpolated; open boundaries change it)
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 
 from sphcore.io import open_result
 from sphcore.registry import PARTICLE_KIND
@@ -52,6 +55,8 @@ def read_result(path) -> dict:
             "z": wake["z_surface"][:],
             "force_t": drag["t"][:], "fx": drag["fx"][:], "fz": drag["fz"][:],
             "snapshot_times": {name: float(g.attrs["t"]) for name, g in f["snapshots"].items()},
+            "rho0": float(yaml.safe_load(_attr(f["meta"].attrs["case_yaml"]))["rho0"]),
+            "mass_t": f["diagnostics"]["t"][:], "mass": f["diagnostics"]["mass"][:],
         }
     return out
 
@@ -163,5 +168,8 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) ->
                         / np.maximum(finite.sum(axis=0), 1), np.nan)
     info = dict(res["meta"], snapshot=name, snapshot_t_s=ts, samples=int(nt),
                 window_samples=int(mask.sum()),
-                bottom_gap_m=[None if not np.isfinite(v) else float(v) for v in mean_gap])
+                bottom_gap_m=[None if not np.isfinite(v) else float(v) for v in mean_gap],
+                rho0=res["rho0"], fluid_mass_kg_per_m={
+                    k: float(np.interp(v, res["mass_t"], res["mass"])) for k, v in
+                    (("start", 0.0), ("window_start", plan.window_start_s), ("window_end", plan.end_s))})
     Path(out["run"]).write_text(json.dumps(info, indent=1, default=str) + "\n")

@@ -4,7 +4,7 @@ with a known wake so that the analysis can be checked against exact numbers.
 A towed case's transom moves with its body; a flume's (body at rest) stays, its speed that of
 the stream behind the step. Surface: z_s(t, xi) = still + zeta(xi) + a sin(omega t - k xi) with
 zeta the linear dry-transom wave -T cos(k xi) (k = 2 pi / wavelength) unless ``profile`` is
-given; force fx = drag.
+given; force fx = drag; the fluid's mass m0 (1 - mass_loss t / t_end).
 """
 
 from __future__ import annotations
@@ -16,9 +16,12 @@ import h5py
 import numpy as np
 import yaml
 
+FAKE_MASS = 500.0  # kg/m of fluid at t = 0
+
 
 def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, period=0.5,
-                      drag=12.0, profile=None, steps=100, wall_time_s=1.5, threads=1):
+                      drag=12.0, profile=None, steps=100, wall_time_s=1.5, threads=1,
+                      mass_loss=0.0):
     case = yaml.safe_load(case_text)
     body = case["bodies"][0]
     (xb0, zb0), (xb1, zb1) = body["box"]
@@ -51,6 +54,7 @@ def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, p
         dg = f.create_group("diagnostics")
         for name in ("t", "dt", "kinetic_energy", "mass", "max_speed", "max_density_error"):
             dg[name] = t if name == "t" else np.ones_like(t)
+        dg["mass"][...] = FAKE_MASS * (1.0 - mass_loss * t / end)
         g = f.create_group("probes/" + wake["name"])
         g.attrs.update({"kind": "surface", "frame": wake["frame"]})
         g["t"], g["x"], g["x_abs"], g["z_surface"] = t, xi, x_abs, z

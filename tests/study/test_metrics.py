@@ -145,6 +145,53 @@ def test_extract_and_case_metrics_on_a_fake_result(tmp_path, setup):
     assert row["max_rms_detrended"] == pytest.approx(row["max_rms"], rel=0.15)
     assert row["flags"] == "non-stationary; samples<200,window<20T/U"   # the smoke config's window
     assert row["transom_dry_fraction"] == pytest.approx(1.0, abs=0.05)  # -T cos(k dx) at 1 dx
+    # a towed tank and this flume hold their fluid: no mass change, no flag
+    assert row["fluid_mass_change_run"] == 0.0 and row["mean_level_change_over_T"] == 0.0
+    # -T cos(k xi) over the gauge's columns: its mean by hand, (sin(k L) - sin(k x0)) / (k L)
+    xi = prof.xi_m.to_numpy()
+    k = 2 * np.pi / lam
+    exact = -np.mean(np.cos(k * xi))
+    assert row["wake_mean_over_T"] == pytest.approx(exact, abs=0.01)
+
+
+@pytest.mark.parametrize("setup", ["towed", "flume"])
+def test_fluid_lost_through_open_boundaries_is_measured_and_flagged(tmp_path, setup):
+    """The fluid's mass falls linearly by 1 % over the run: the change to the window's end and over
+    the window from the plan's times, the mean level that it means over the free surface at t = 0
+    (flume: transom to outflow; towed: the tank less the body) in T, and the flag past 0.1 T."""
+    from fake_result import FAKE_MASS
+
+    from sphcore.study.balance import free_surface_length
+
+    config = check_config(yaml.safe_load((ROOT / "config/smoke.yaml").read_text()))
+    config["setup"] = setup
+    spec = transom.study_cases(config)["FrT2.00"]
+    plan = transom.write_case(spec, tmp_path / "c.yaml", tmp_path / "c.plan.json")
+    case = yaml.safe_load((tmp_path / "c.yaml").read_text())
+    loss, end = 0.01, case["time"]["end"]
+    write_fake_result(tmp_path / "r.h5", (tmp_path / "c.yaml").read_text(), mass_loss=loss)
+    out = {k: tmp_path / f"{k}.csv" for k in surface.OUTPUTS}
+    surface.extract_case(tmp_path / "r.h5", plan, out)
+    run = __import__("json").loads(out["run"].read_text())
+    assert run["rho0"] == case["rho0"] and run["fluid_mass_kg_per_m"]["start"] == FAKE_MASS
+    row = metrics.case_metrics(plan, pd.read_csv(out["mean_profile"]), pd.read_csv(out["force"]),
+                               run, config["analysis"], floor_m=1e-4)
+    assert row["fluid_mass_change_run"] == pytest.approx(-loss * plan.end_s / end, rel=1e-9)
+    assert row["fluid_mass_change_window"] == pytest.approx(-loss * plan.window_s / end, rel=1e-9)
+    length = (plan.outflow_x_m - plan.x_transom0_m if setup == "flume"
+              else plan.tank_length_m - plan.body_length_m)
+    assert free_surface_length(plan) == pytest.approx(length, rel=1e-12)
+    level = -loss * plan.end_s / end * FAKE_MASS / (case["rho0"] * length) / plan.draft_m
+    assert row["mean_level_change_over_T"] == pytest.approx(level, rel=1e-9)
+    assert ("fluid lost" in row["flags"]) == (level < -config["analysis"]["max_level_change_over_T"])
+    assert "fluid gained" not in row["flags"]
+    # the flag's threshold: just above and just below this loss
+    analysis = dict(config["analysis"], max_level_change_over_T=-0.99 * level)
+    assert "fluid lost" in metrics.case_metrics(plan, pd.read_csv(out["mean_profile"]),
+                                                pd.read_csv(out["force"]), run, analysis, 1e-4)["flags"]
+    analysis["max_level_change_over_T"] = -1.01 * level
+    assert "fluid lost" not in metrics.case_metrics(plan, pd.read_csv(out["mean_profile"]),
+                                                    pd.read_csv(out["force"]), run, analysis, 1e-4)["flags"]
 
 
 def _series(drift_per_window, n=200, columns=3, seed=1):

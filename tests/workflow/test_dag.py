@@ -40,7 +40,7 @@ def _check_outputs(wd, cases):
                 "max_rms", "max_rms_cm", "max_rms_xi_m", "first_crest_zeta_m", "first_crest_xi_m",
                 "wavelength_m", "wave_slope", "transom", "mean_drag_N_per_m", "T_nominal_m",
                 "window_T_over_U", "reflection_arrival_s", "transient_period_s", "max_rms_detrended",
-                "stationary",
+                "stationary", "fluid_mass_change_run", "mean_level_change_over_T", "wake_mean_over_T",
                 "noise_floor_cm", "below_noise_floor", "flags", "transom_dry_fraction"):
         assert col in table.columns
     # every row names the noise floor of its resolution, from the still-water run

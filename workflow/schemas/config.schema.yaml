@@ -161,6 +161,8 @@ properties:
                            description: "max RMS below this x the still-water floor: 'below noise floor'"}
       max_bottom_cavity_over_T: {$ref: "#/$defs/positive", default: 0.5,
                                  description: "flag 'hull-bottom cavity' where the gap under the hull's bottom varies along it by more than this x T (the flow has left the bottom)"}
+      max_level_change_over_T: {$ref: "#/$defs/positive", default: 0.1,
+                                description: "flag 'fluid lost' ('fluid gained') where the fluid's mass change from t = 0 to the window's end means a mean level change below -this (above +this) x T (a flume's open boundaries; sphcore.study.balance)"}
 
   noise_floor:
     type: object
