@@ -100,22 +100,38 @@ def setup_table(config: dict, rate: float = 0.9e6):
     """A pandas table of each Fr_T case in both set-ups side by side, at the config's T/dx,
     settled wake length and window: particles, estimated steps and cost (particle-steps, and
     seconds at ``rate``), towed then flume, and the flume's share of the towed particle-steps
-    (``flume_over_towed``). The Fr_L cases and the still-water runs are towed in both."""
+    (``flume_over_towed``); ``flume_over_towed_one_period``, the same share where both windows
+    span at least one period of the start-up transient (fr_t.window_transient_periods >= 1: the
+    window a stationary mean needs; NaN without a transient). The Fr_L cases and the still-water
+    runs are towed in both."""
     import pandas as pd
+
+    fam = config["fr_t"]
+    periods = max(float(fam.get("window_transient_periods", 0.0)), 1.0)
+    one_period = {**config, "fr_t": {**fam, "window_transient_periods": periods}}
+
+    def particle_steps_of(spec):
+        e = estimate(spec, rate)
+        return e, e["particles"] * e["steps"]
 
     rows = []
     towed = study_cases({**config, "setup": "towed"})
+    long_towed = study_cases({**one_period, "setup": "towed"})
     for name, spec in towed.items():
         if spec["family"] != "fr_t":
             continue
         row = {"case": name, "T_over_dx": spec["draft_over_dx"]}
         for setup, s in (("towed", spec), ("flume", flume_spec(spec, config))):
-            e = estimate(s, rate)
+            e, steps = particle_steps_of(s)
             row.update({f"{setup}_particles": e["particles"], f"{setup}_length_m": e["tank_length_m"],
-                        f"{setup}_steps": e["steps"], f"{setup}_particle_steps": e["particles"] * e["steps"],
+                        f"{setup}_steps": e["steps"], f"{setup}_particle_steps": steps,
                         f"{setup}_cost_s": e["cost_s"]})
         row["settled_m"] = plan_case(spec).settled_length_m
         row["flume_over_towed"] = row["flume_particle_steps"] / row["towed_particle_steps"]
+        spec1 = long_towed[name]
+        row["flume_over_towed_one_period"] = (
+            particle_steps_of(flume_spec(spec1, one_period))[1] / particle_steps_of(spec1)[1]
+            if math.isfinite(transient_period(plan_case(spec1))) else math.nan)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -163,7 +179,9 @@ def main(argv=None):
           f"largest case {table.cost_s.max():.0f} s")
     both = setup_table(config, args.rate)
     print(f"\nthe Fr_T cases in both set-ups (the study runs setup: {config['setup']}; same T/dx, "
-          "settled wake length and window; Fr_L and still-water runs are towed in both):")
+          "settled wake length and window; Fr_L and still-water runs are towed in both; "
+          "flume_over_towed_one_period: both windows at least one start-up transient period, "
+          "the window a stationary mean needs):")
     with pd.option_context("display.width", 250, "display.max_columns", 30):
         print(both.round(3).to_string(index=False))
 

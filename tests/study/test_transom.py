@@ -391,7 +391,11 @@ def test_flume_share_of_the_towed_particle_steps(config, bound):
     and window. Issue 10 asked for at most 0.4 of the towed particle-steps at Fr_T >= 2.5; the
     plan gives 0.59-0.61 (quick) and 0.43-0.44 (paper): the flume holds the plate (10 T), the
     probed wake and one more wavelength to the outflow, the towed tank the probed wake over
-    (1 - c_g/c) ~ 0.43 plus the window and the margins (docs/design.md section 3)."""
+    (1 - c_g/c) ~ 0.43 plus the window and the margins (docs/design.md section 3). With the
+    window a stationary mean needs, one period of the start-up transient (9.0 s at Fr_T = 2.5),
+    the towed tank grows by the window's travel and the flume does not: 0.31-0.33 at Fr_T 2.5 and
+    3.5 in both configs, against the bound 0.4; nothing to compare at Fr_T 0.5-1.0 either way
+    (the share is the same within 1 %)."""
     from sphcore.study.cost import setup_table
 
     cfg = yaml.safe_load((ROOT / config).read_text())
@@ -406,6 +410,8 @@ def test_flume_share_of_the_towed_particle_steps(config, bound):
     assert (table.flume_particles < table.towed_particles).all()
     fast = table.loc[["FrT2.50", "FrT3.50"]]
     assert (fast.flume_over_towed < bound).all() and (fast.flume_over_towed > 0.4).all()
+    assert (fast.flume_over_towed_one_period < 0.34).all()
+    assert (table.flume_over_towed_one_period <= table.flume_over_towed + 1e-9).all()
 
 
 def test_config_shifting_replaces_the_schemes(quick, tmp_path):
