@@ -5,7 +5,8 @@ their source in the legend (linear theory, docs/design.md section 3; Savitsky & 
 centreline wake and Doctors' dry fraction, sphcore.study.savitsky); the paper's experimental and
 level-set references (Maki 2006, Maki et al. 2006) are not in the public data and are not drawn.
 A case whose window failed the stationarity test, or whose max RMS lies below the noise floor,
-is marked on every figure that draws it (the metrics table's ``flags``).
+is marked on every figure that draws it (the metrics table's ``flags``), as are the cases whose
+flow left the hull's bottom or whose flume lost or gained fluid (Figs. 3, 5 and the dry fraction).
 """
 
 from __future__ import annotations
@@ -53,13 +54,22 @@ def _mark(ax, x, y, m, column, value, **style):
 CAVITY = "hull-bottom cavity"
 
 
+def _mark_flagged(ax, x, y, m, pattern, **style):
+    """Overlay the cases whose metrics flags match the regular expression ``pattern``."""
+    if "flags" in m:
+        m = m.assign(hit=m["flags"].fillna("").astype(str).str.contains(pattern))
+        _mark(ax, x, y, m, "hit", True, **style)
+
+
 def _mark_cavity(ax, x, y, m):
     """Overlay the cases flagged "hull-bottom cavity": the flow left the bow, the wake is the
-    reattachment of a cavity under the bottom (sphcore.study.metrics.bottom_cavity)."""
-    if "flags" in m:
-        m = m.assign(cavity=m["flags"].fillna("").astype(str).str.contains(CAVITY))
-        _mark(ax, x, y, m, "cavity", True, marker="s", ms=12, mfc="none", mec="m",
-              label=f"{CAVITY}: the flow left the bow corner")
+    reattachment of a cavity under the bottom (sphcore.study.metrics.bottom_cavity), and those
+    flagged "fluid lost" or "gained": a flume's open boundaries moved its mean level
+    (sphcore.study.balance)."""
+    _mark_flagged(ax, x, y, m, CAVITY, marker="s", ms=12, mfc="none", mec="m",
+                  label=f"{CAVITY}: the flow left the bow corner")
+    _mark_flagged(ax, x, y, m, "fluid (?:lost|gained)", marker="D", ms=14, mfc="none", mec="orange",
+                  label="fluid lost or gained: the open boundaries moved the mean level")
 
 
 def _error_bars(ax, m, inputs, name, scale=1.0, **style):
