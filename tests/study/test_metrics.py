@@ -147,7 +147,7 @@ def test_extract_and_case_metrics_on_a_fake_result(tmp_path, setup):
     assert row["transom_dry_fraction"] == pytest.approx(1.0, abs=0.05)  # -T cos(k dx) at 1 dx
     # a towed tank and this flume hold their fluid: no mass change, no flag
     assert row["fluid_mass_change_run"] == 0.0 and row["mean_level_change_over_T"] == 0.0
-    # -T cos(k xi) over the gauge's columns: its mean by hand, (sin(k L) - sin(k x0)) / (k L)
+    # the fake wake -T cos(k xi): the mean over the gauge's columns of -cos(k xi), in T
     xi = prof.xi_m.to_numpy()
     k = 2 * np.pi / lam
     exact = -np.mean(np.cos(k * xi))
