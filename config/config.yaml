@@ -17,7 +17,6 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
   floor: fixed         # fixed: the floor at rest; belt: it slides at U (the towed tank's floor)
   damping_rate: 0.0    # beta [1/s] of a damping zone relaxing the stream to (U, 0) from the last
                        # gauge column to the outflow (Altomare et al. 2017); 0: none
-  damping_target: velocity # the zone holds the velocity (u -> U) or the flux (u -> U H / depth)
 
 resolution:
   # T/dx for the draft sweep. Cost grows as (T/dx)^3 and as Fr_T^6 at fixed T/dx: the

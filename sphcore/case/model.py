@@ -280,14 +280,12 @@ class DampingZone:
     """A velocity damping zone (Altomare et al. 2017, Coastal Eng. 127:37; sphcore.damping): after
     each step a fluid particle at x relaxes to `velocity`, u <- u_t + (u - u_t) max(0, 1 - dt beta
     f^2), f = (x - x[0]) / (x[1] - x[0]) clamped to [0, 1]: nothing at x[0], full from x[1] on
-    (x[1] < x[0] for a zone that faces -x). With a `level` z_s the zone holds the stream's flux:
-    the horizontal target is velocity[0] scaled by (z_s - bottom) / (surface - bottom) per column."""
+    (x[1] < x[0] for a zone that faces -x)."""
 
     name: str
     x: Point
     beta: float = 10.0
     velocity: Point = (0.0, 0.0)
-    level: float | None = None
 
 
 @dataclass(frozen=True)

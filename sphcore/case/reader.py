@@ -283,8 +283,6 @@ def _damping_zone(d: dict) -> M.DampingZone:
         out["beta"] = float(d["beta"])
     if "velocity" in d:
         out["velocity"] = _point(d["velocity"])
-    if "level" in d:
-        out["level"] = float(d["level"])
     return M.DampingZone(**out)
 
 

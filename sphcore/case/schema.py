@@ -184,10 +184,7 @@ def _damping_zone_item() -> dict:
              "beta": positive("the damping rate beta [1/s] of u <- u_t + (u - u_t)(1 - dt beta f^2) "
                               "(Altomare et al. 2017)"),
              "velocity": {**POINT, "description": "the velocity [u, w] the fluid relaxes to [m/s] "
-                                                  "(a stream's; default at rest)"},
-             "level": number("the still-water level z_s [m] of a stream whose flux the zone holds: "
-                             "u relaxes to velocity[0] (z_s - bottom) / (surface - bottom) in each "
-                             "column 2 dx wide (default: none, u relaxes to velocity[0])")}
+                                                  "(a stream's; default at rest)"}}
     return mapping(props, required=("name", "x"), cls=M.DampingZone)
 
 

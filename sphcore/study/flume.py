@@ -93,8 +93,7 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     ``flume.damping_rate`` beta > 0 a damping zone (sphcore.damping) relaxes the stream to (U, 0)
     between the last gauge column (none) and the outflow line (beta), to absorb the wave train
     before the outflow (a trial: at Fr_T = 2.5 it neither steadied the wake nor held the mass,
-    docs/verification.md); with ``flume.damping_target: flux`` the zone holds the stream's flux
-    U H instead of its velocity (its `level`: still water).
+    docs/verification.md).
     """
     dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
     obc = int(spec["flume"]["buffer_layers"])
@@ -121,9 +120,7 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     }
     beta = float(spec["flume"].get("damping_rate", 0.0))
     if beta > 0.0:
-        holds_flux = spec["flume"].get("damping_target", "velocity") == "flux"
         sections["damping_zones"] = [{"name": "outflow_damping",
                                       "x": [round(x_t + max(plan.probe_xi_m), 6), round(x_out, 6)],
-                                      "beta": beta, "velocity": [round(plan.speed_m_per_s, 6), 0.0],
-                                      **({"level": round(still, 6)} if holds_flux else {})}]
+                                      "beta": beta, "velocity": [round(plan.speed_m_per_s, 6), 0.0]}]
     return sections

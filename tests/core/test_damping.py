@@ -41,7 +41,7 @@ def test_factor_ramps_quadratically_and_saturates():
 
 
 def test_fluid_relaxes_to_the_target_and_nothing_else_moves():
-    table = np.array([[1.0, 1.5, 10.0, 0.5, 0.0, np.nan, 0.05]])
+    table = np.array([[1.0, 1.5, 10.0, 0.5, 0.0]])
     x = np.array([0.5, 1.25, 1.25, 2.0])
     kind = np.array([S.FLUID, S.FLUID, S.WALL, S.FLUID], dtype=np.int32)
     F, I = _state(x, kind, np.full(4, 2.0), np.full(4, 0.3))
@@ -56,7 +56,7 @@ def test_fluid_relaxes_to_the_target_and_nothing_else_moves():
 
 
 def test_a_stream_at_the_target_velocity_is_left_as_it_is():
-    table = np.array([[0.0, 1.0, 10.0, 1.0, 0.0, np.nan, 0.05]])
+    table = np.array([[0.0, 1.0, 10.0, 1.0, 0.0]])
     F, I = _state(np.linspace(0.0, 2.0, 9), np.full(9, S.FLUID, dtype=np.int32), np.ones(9), np.zeros(9))
     D.damp_velocities(F, I, table, 1e-3)
     np.testing.assert_array_equal(F[S.U], 1.0)
@@ -70,7 +70,7 @@ def test_simulation_carries_the_table_and_applies_it_each_step():
         sim.advance(1.0, 5)
         sims[len(sim.damping)] = sim
     damped, free = sims[1], sims[0]
-    np.testing.assert_array_equal(damped.damping, [[1.0, 1.5, 10.0, 0.5, 0.0, np.nan, 0.05]])
+    np.testing.assert_array_equal(damped.damping, [[1.0, 1.5, 10.0, 0.5, 0.0]])
     assert damped.t == free.t and np.array_equal(damped.I[S.PID], free.I[S.PID])
     fluid = damped.I[S.KIND] == S.FLUID
     x = damped.F[S.X]
@@ -81,44 +81,6 @@ def test_simulation_carries_the_table_and_applies_it_each_step():
     np.testing.assert_allclose(du[full], expected, rtol=0.2, atol=2e-4)
     # upstream of the ramp the flow only feels the zone through the pressure, within a few h
     assert np.all(np.abs(du[fluid & (x < 0.6)]) < 1e-3)
-
-
-def _columns(dx, tops, x0=1.0):
-    """Fluid on the dx lattice in columns 2 dx wide from x0 + dx/2: rows from dx/2 to each top."""
-    xs, zs = [], []
-    for c, top in enumerate(tops):
-        for col in range(2):
-            z = np.arange(0.5 * dx, top, dx)
-            xs.append(np.full(z.size, x0 + (2 * c + col + 0.5) * dx))
-            zs.append(z)
-    return np.concatenate(xs), np.concatenate(zs)
-
-
-def test_a_zone_with_a_level_holds_the_flux_of_each_column():
-    """Full damping (dt beta = 1) sets u to U (z_s - z_b) / (z_top - z_b) per 2 dx column: the
-    column at the level keeps U, one raised by two rows takes U H / (H + 2 dx), one lowered by
-    three rows U H / (H - 3 dx); w goes to the target's 0. Without a level every column takes U."""
-    dx, depth, speed = 0.05, 0.5, 1.2
-    x, z = _columns(dx, [depth, depth + 2 * dx, depth - 3 * dx])
-    kind = np.full(x.size, S.FLUID, dtype=np.int32)
-    for level, expected in ((depth, [speed, speed * depth / (depth + 2 * dx),
-                                     speed * depth / (depth - 3 * dx)]),
-                            (np.nan, [speed] * 3)):
-        table = np.array([[0.9, 0.9 + dx, 1.0, speed, 0.0, level, dx]])  # all in the full zone
-        F, I = _state(x, kind, np.full(x.size, 0.7), np.full(x.size, 0.2))
-        F[S.Z] = z
-        D.damp_velocities(F, I, table, 1.0)
-        column = ((x - 1.0) // (2 * dx)).astype(int)
-        for c in range(3):
-            np.testing.assert_allclose(F[S.U, column == c], expected[c], rtol=1e-12)
-        np.testing.assert_array_equal(F[S.W], 0.0)
-
-
-def test_a_case_zone_reads_its_level():
-    case = parse_case(TANK.replace("velocity: [0.5, 0.0]}", "velocity: [0.5, 0.0], level: 0.5}"))
-    assert case.damping_zones[0].level == 0.5
-    assert D.damping_table(case)[0, D.D_LEVEL] == 0.5 and D.damping_table(case)[0, D.D_DX] == 0.05
-    assert parse_case(TANK).damping_zones[0].level is None
 
 
 def test_a_ramp_shorter_than_dx_is_refused(refused):

@@ -380,13 +380,9 @@ def test_flume_damping_zone_ramps_from_the_gauge_to_the_outflow(quick):
     assert zone.x == (pytest.approx(p.x_transom0_m + p.probe_xi_m[-1], abs=1e-6),
                       pytest.approx(p.outflow_x_m, abs=1e-6))
     assert zone.beta == 10.0 and zone.velocity == pytest.approx((p.speed_m_per_s, 0.0), abs=1e-6)
-    assert zone.level is None                          # damping_target: velocity (the default)
     f = transom.plan_case(plain["FrT2.50"])
     assert f.outflow_x_m == p.outflow_x_m
     assert parse_case(transom.case_yaml(f, plain["FrT2.50"])).damping_zones == ()
-    _, held = _flume_cases(quick, damping_rate=10.0, damping_target="flux")
-    zone, = parse_case(transom.case_yaml(p, held["FrT2.50"])).damping_zones
-    assert zone.level == pytest.approx(p.still_water_z_m, abs=1e-6)   # the stream's flux U H
 
 
 @pytest.mark.parametrize("config, bound", [("config/config.yaml", 0.62), ("config/paper.yaml", 0.45)])

@@ -58,11 +58,6 @@ properties:
                      description: "beta [1/s] of a damping zone (Altomare et al. 2017) that relaxes
                        the stream to (U, 0) from the last gauge column (none) to the outflow line
                        (beta), absorbing the wave train; 0: no zone"}
-      damping_target: {enum: [velocity, flux], default: velocity,
-                       description: "what the damping zone holds: velocity, u -> U (a crest it holds
-                         then passes U (H + eta), and the flume settles at a level offset that
-                         follows beta); flux, u -> U H / (local depth) per column, the stream's
-                         flux U H (sphcore.damping, the zone's level)"}
       floor: {enum: [fixed, belt], default: fixed,
               description: "fixed: the floor at rest under the stream (a flume's); belt: the floor
                 slides at U under it (a block with velocity U), as under the towed body, so that
