@@ -125,6 +125,31 @@ def test_lobovsky_rows_on_the_median():
     assert [r["pass"] for r in rows] == ["PASS", "PASS", "PASS"], rows
 
 
+def test_lobovsky_bulk_probe_is_an_info_row():
+    """A run with the probe 3 dx inside the fluid gets its post-impact mean as a fourth, INFO row
+    (the series from a run's probes, as the case file names them); a run without it has three."""
+    import yaml
+
+    from sphcore.study.verification.lobovsky import BULK_PROBE, lobovsky_series
+
+    cfg, refs = _refs()
+    t = np.arange(0.0, 0.9, 2e-4)
+    T = t * math.sqrt(9.81 / 0.3)
+    wall = np.where(T > 2.45, 0.6, np.nan) * 1000 * 9.81 * 0.3
+    probes = {"sensor2": {"t": t, "p": np.column_stack([wall] * 3)},
+              BULK_PROBE: {"t": t, "p": np.column_stack([wall * 1.5] * 3)}}
+    case = yaml.safe_load((ROOT / "config/verification/lobovsky_h300.yaml").read_text())
+    assert BULK_PROBE in [p["name"] for p in case["probes"]]
+    rows = V.lobovsky_rows(lobovsky_series({"probes": probes}), refs["lobovsky_sensor2"],
+                           cfg["lobovsky"])
+    assert [r["pass"] for r in rows] == ["PASS", "FAIL", "PASS", "INFO"], rows
+    assert rows[2]["measured"] == pytest.approx(0.6, rel=1e-6)
+    assert rows[3]["measured"] == pytest.approx(0.9, rel=1e-6)
+    del probes[BULK_PROBE]
+    assert len(V.lobovsky_rows(lobovsky_series({"probes": probes}), refs["lobovsky_sensor2"],
+                               cfg["lobovsky"])) == 3
+
+
 def test_transom_verification_cases_follow_the_study_generator():
     import yaml
 

@@ -1,5 +1,11 @@
 """Dam-break impact pressure, Lobovsky et al. (2014), H = 300 mm, sensor 2, against the
-percentile band of the repeated experiments (resources/verification/; docs/verification.md)."""
+percentile band of the repeated experiments (resources/verification/; docs/verification.md).
+
+Beside the sensor on the wall face, the probe ``BULK_PROBE`` reads the same heights 3 dx inside
+the fluid, beyond the reach of the wall's own first fluid layer (its kernel support is 2.6-3 dx):
+its post-impact mean is an INFO row, so that the table tells the wall treatment's effect on the
+sensor from the flow's (a DBC wall's first fluid layer holds a lower pressure than the fluid
+behind it; docs/verification.md, "The Lobovsky sensor and the wall's first layer")."""
 
 from __future__ import annotations
 
@@ -11,16 +17,28 @@ import pandas as pd
 from sphcore.study.verification.table import G, _fig, _save, read_run, row
 
 
-def lobovsky_series(run, H=0.3, rho0=1000.0, smooth_s=1e-3, probe="sensor2"):
-    """p* = p / (rho0 g H) at sensor 2 (mean over its face points), moving-averaged over
-    ``smooth_s``, against T = t sqrt(g/H)."""
-    pr = run["probes"][probe]
-    t = pr["t"]
+BULK_PROBE = "sensor2_bulk"
+
+
+def _p_star(pr, H, rho0, smooth_s):
+    """(raw, moving-averaged) p* of a pressure probe: the mean over its points, 0 with no fluid."""
     p = np.nanmean(pr["p"], axis=1) / (rho0 * G * H)
     p = np.where(np.isfinite(p), p, 0.0)  # no fluid near the sensor yet: p = 0
-    n = max(1, int(round(smooth_s / np.median(np.diff(t)))))
-    ps = np.convolve(p, np.ones(n) / n, mode="same")
-    return pd.DataFrame({"t_s": t, "T": t * math.sqrt(G / H), "p_star": ps, "p_star_raw": p})
+    n = max(1, int(round(smooth_s / np.median(np.diff(pr["t"])))))
+    return p, np.convolve(p, np.ones(n) / n, mode="same")
+
+
+def lobovsky_series(run, H=0.3, rho0=1000.0, smooth_s=1e-3, probe="sensor2"):
+    """p* = p / (rho0 g H) at sensor 2 (mean over its face points), moving-averaged over
+    ``smooth_s``, against T = t sqrt(g/H); with the run's ``BULK_PROBE`` also its p*
+    (``p_star_bulk``, same average)."""
+    pr = run["probes"][probe]
+    t = pr["t"]
+    p, ps = _p_star(pr, H, rho0, smooth_s)
+    out = pd.DataFrame({"t_s": t, "T": t * math.sqrt(G / H), "p_star": ps, "p_star_raw": p})
+    if BULK_PROBE in run["probes"]:
+        out["p_star_bulk"] = _p_star(run["probes"][BULK_PROBE], H, rho0, smooth_s)[1]
+    return out
 
 
 def first_above(T, p, level):
@@ -50,6 +68,13 @@ def lobovsky_rows(series, ref, spec) -> list:
     rows.append(row("Lobovsky H=300", f"mean p* over {lo}<=T<={hi} (after the impact)",
                     float(p[sel].mean()) if sel.any() else math.nan, mband, mband, "band", "p*",
                     "band: window means of the 2.5 % and 97.5 % curves"))
+    if "p_star_bulk" in series:
+        bulk = series["p_star_bulk"].to_numpy()
+        rows.append(row("Lobovsky H=300", f"mean p* over {lo}<=T<={hi}, 3 dx inside the fluid",
+                        float(bulk[sel].mean()) if sel.any() else math.nan,
+                        float(ref["median"][rsel].mean()), math.nan, "info", "p*",
+                        f"the sensor's heights beyond the wall's first fluid layer; reference: the "
+                        f"median's window mean (band [{mband[0]:.3g}, {mband[1]:.3g}])"))
     return rows
 
 
@@ -65,6 +90,8 @@ def lobovsky_figure(series, ref, out_png, out_pdf=None):
                     label="Lobovsky et al. 2014, 2.5-97.5 %")
     ax.plot(ref["T"][sel], ref["median"][sel], "k-", lw=0.8, label="median")
     ax.plot(series["T"], series["p_star"], "C3-", lw=1, label="SPH (1 ms average)")
+    if "p_star_bulk" in series:
+        ax.plot(series["T"], series["p_star_bulk"], "C0--", lw=0.8, label="SPH, 3 dx inside the fluid")
     ax.set(xlabel="T = t sqrt(g/H)", ylabel="p / (rho g H)", xlim=(2.0, series["T"].max()),
            title="H = 300 mm, sensor 2 (15 mm)")
     ax.legend(fontsize=7)
