@@ -92,8 +92,10 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     a body at rest (its aft face the transom); the outflow's z range up to the walls' top. With
     ``flume.damping_rate`` beta > 0 a damping zone (sphcore.damping) relaxes the stream to (U, 0)
     between the last gauge column (none) and the outflow line (beta), to absorb the wave train
-    before the outflow (a trial: at Fr_T = 2.5 it neither steadied the wake nor held the mass,
-    docs/verification.md).
+    before the outflow. That is a trial: the relaxed stream stands at H, so the wave train sinks or
+    rises by its own elevation where the zone takes hold. Over one wavelength that hold is near a
+    crest (-0.36 T at Fr_T = 2.5, T/dx = 2); over two, after the wave has decayed (-0.06 to
+    -0.11 T; docs/verification.md).
     """
     dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
     obc = int(spec["flume"]["buffer_layers"])
