@@ -139,7 +139,10 @@ def test_lobovsky_bulk_probe_is_an_info_row():
     probes = {"sensor2": {"t": t, "p": np.column_stack([wall] * 3)},
               BULK_PROBE: {"t": t, "p": np.column_stack([wall * 1.5] * 3)}}
     case = yaml.safe_load((ROOT / "config/verification/lobovsky_h300.yaml").read_text())
-    assert BULK_PROBE in [p["name"] for p in case["probes"]]
+    named = {p["name"]: p["points"] for p in case["probes"]}
+    face = case["walls"][0]["tank"]["box"][1][0]
+    assert [pt[0] for pt in named[BULK_PROBE]] == pytest.approx([face - 3 * case["dx"]] * 3)
+    assert [pt[1] for pt in named[BULK_PROBE]] == [pt[1] for pt in named["sensor2"]]
     rows = V.lobovsky_rows(lobovsky_series({"probes": probes}), refs["lobovsky_sensor2"],
                            cfg["lobovsky"])
     assert [r["pass"] for r in rows] == ["PASS", "FAIL", "PASS", "INFO"], rows
