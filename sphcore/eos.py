@@ -14,9 +14,18 @@ def tait_b(c0, rho0, gamma):
 
 
 @njit(cache=True, inline="always")
+def tait_power(x, gamma):
+    """x^gamma; for gamma = 7 (water, the paper's) by four multiplications instead of a pow call."""
+    if gamma == 7.0:
+        x2 = x * x
+        return x2 * x2 * x2 * x
+    return x ** gamma
+
+
+@njit(cache=True, inline="always")
 def tait_pressure(rho, rho0, b, gamma):
     """P = B [(rho / rho0)^gamma - 1]."""
-    return b * ((rho / rho0) ** gamma - 1.0)
+    return b * (tait_power(rho / rho0, gamma) - 1.0)
 
 
 @njit(cache=True, inline="always")

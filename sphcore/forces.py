@@ -21,14 +21,14 @@ import math
 from numba import njit, prange
 
 from .eos import tait_pressure, tait_sound_speed
-from .kernels import kernel_f
+from .kernels import kernel_f_reciprocal
 from .neighbours import N_SEGMENTS, cell_coords, segment, separation
 from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DIVR,
-                    DRHO, FLUID, INFLOW, KIND, NTXX, NTXZ, NTZZ, PRHO2, P_ALPHA, P_B, P_C0, P_CI,
-                    P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M, P_NU, P_PB,
-                    P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_BOUNDARY_VELOCITY, Q_DIFFUSION, Q_KERNEL,
-                    Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U, UB,
-                    VELOCITY_WALL, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
+                    DRHO, FLUID, INFLOW, INV_RHO, KIND, NTXX, NTXZ, NTZZ, PRHO2, P_ALPHA, P_B,
+                    P_C0, P_CI, P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M,
+                    P_NU, P_PB, P_RHO0, P_SPS_DELTA, Q_BOUNDARY, Q_BOUNDARY_VELOCITY, Q_DIFFUSION,
+                    Q_KERNEL, Q_SHIFTING, Q_VISC, RHO, SHIFTING_NONE, SHX, SHZ, TXX, TXZ, TZZ, U,
+                    UB, VELOCITY_WALL, VISC_ARTIFICIAL, VISC_LAMINAR_SPS, W, WB, X, Z)
 from .terms import (artificial_viscosity, concentration_gradient, continuity_rate,
                     convective_dt_term, density_diffusion, hydrostatic_density_difference,
                     laminar_viscosity, position_divergence, pressure_acceleration, sps_stress,
@@ -37,12 +37,14 @@ from .terms import (artificial_viscosity, concentration_gradient, continuity_rat
 
 @njit(cache=True, parallel=True, fastmath=True)
 def update_eos(F, prm):
-    """P / rho^2 of every particle, from the Tait EOS plus the background pressure."""
+    """P / rho^2 (Tait EOS plus the background pressure) and 1 / rho of every particle."""
     rho0, b, gamma, pb = prm[P_RHO0], prm[P_B], prm[P_GAMMA], prm[P_PB]
-    rho, prho2 = F[RHO], F[PRHO2]
+    rho, prho2, inv_rho = F[RHO], F[PRHO2], F[INV_RHO]
     for i in prange(F.shape[1]):
         r = rho[i]
-        prho2[i] = (tait_pressure(r, rho0, b, gamma) + pb) / (r * r)
+        inv = 1.0 / r
+        inv_rho[i] = inv
+        prho2[i] = (tait_pressure(r, rho0, b, gamma) + pb) * inv * inv
 
 
 @njit(cache=True, parallel=True, fastmath=True)
@@ -66,14 +68,14 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     ci_d2 = prm[P_CI] * prm[P_SPS_DELTA] ** 2
     gx, gz = prm[P_GX], prm[P_GZ]
     x, z, u, w, rho = F[X], F[Z], F[U], F[W], F[RHO]
-    prho2, ub, wb = F[PRHO2], F[UB], F[WB]
+    prho2, inv_rho, ub, wb = F[PRHO2], F[INV_RHO], F[UB], F[WB]
     txx, txz, tzz = F[TXX], F[TXZ], F[TZZ]
     kind, cell = I[KIND], I[CELL]
     for i in prange(n):
         xi, zi, ui, wi, rhoi = x[i], z[i], u[i], w[i], rho[i]
         pi_ = prho2[i]
         csi = tait_sound_speed(rhoi, rho0, c0, gamma) if artificial else 0.0
-        inv_rhoi = 1.0 / rhoi
+        inv_rhoi = inv_rho[i]
         txxi, txzi, tzzi = txx[i] * inv_rhoi, txz[i] * inv_rhoi, tzz[i] * inv_rhoi
         fluid_i = kind[i] == FLUID
         solid_i = kind[i] < INFLOW and not fluid_i  # a wall or body particle
@@ -91,11 +93,13 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
                 if r2 >= h2x4:
                     continue
-                fac = kernel_f(kernel, math.sqrt(r2), h, kalpha)
                 du, dw = ui - u[j], wi - w[j]
                 rhoj = rho[j]
-                inv_rhoj = 1.0 / rhoj
-                inv_re = 1.0 / (r2 + eta2)
+                inv_rhoj = inv_rho[j]
+                rho_sum = rhoi + rhoj
+                fac, inv_d = kernel_f_reciprocal(kernel, math.sqrt(r2), h, kalpha,
+                                                 (r2 + eta2) * rho_sum)
+                inv_re = inv_d * rho_sum
                 udotr = du * dx + dw * dz
                 duv, dwv = du, dw  # the velocity difference of the viscous terms
                 if mirrored and not (fluid_i and fluid_j):
@@ -110,12 +114,12 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 if artificial:
                     if udotr < 0.0:
                         csj = tait_sound_speed(rhoj, rho0, c0, gamma)
-                        vx, vz = artificial_viscosity(mf, alpha, csi, csj, h, udotr, inv_re, rhoi,
-                                                      rhoj, dx, dz)
+                        vx, vz = artificial_viscosity(mf, alpha, csi, csj, h, udotr, inv_d, dx,
+                                                      dz)
                         ax -= vx
                         az -= vz
                 else:
-                    vx, vz = laminar_viscosity(mf, nu, r2, inv_re, rhoi, rhoj, duv, dwv)
+                    vx, vz = laminar_viscosity(mf, nu, r2, inv_d, duv, dwv)
                     ax += vx
                     az += vz
                 if sps:

@@ -26,7 +26,8 @@ SHX, SHZ = GHX, GHZ
 DIVR = 23                           # div r of a fluid particle in the last evaluation (shifting)
 UB, WB = 24, 25                     # velocity a wall or body particle shows the viscous terms (mDBC
                                     # no-slip: 2 v_wall - v_ghost), set before each evaluation
-N_F_ROWS = 26
+INV_RHO = 26                        # 1 / rho, from the EOS pass before each evaluation
+N_F_ROWS = 27
 
 # int rows
 # particle kind, index of its body (of its open boundary for buffer particles), particle id, cell

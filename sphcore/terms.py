@@ -2,7 +2,8 @@
 
 Notation (docs/design.md): r_ij = r_i - r_j = (dx, dz), u_ij = u_i - u_j = (du, dw),
 nabla_i W_ij = r_ij F_ij with F = (dW/dr)/r (`kernels.kernel_f`), mf = m_j F_ij,
-V_j = m_j / rho_j, inv_re = 1 / (r^2 + eta^2) with eta^2 = 0.01 h^2.
+V_j = m_j / rho_j, inv_re = 1 / (r^2 + eta^2) with eta^2 = 0.01 h^2,
+inv_d = inv_re / (rho_i + rho_j) (one division a pair gives F and both: `kernels.kernel_f_reciprocal`).
 Each function returns the contribution of one neighbour j to particle i; the caller sums them.
 """
 
@@ -26,19 +27,20 @@ def pressure_acceleration(mf, prho2_i, prho2_j, dx, dz):
 
 
 @njit(cache=True, inline="always")
-def laminar_viscosity(mf, nu, r2, inv_re, rho_i, rho_j, du, dw):
+def laminar_viscosity(mf, nu, r2, inv_d, du, dw):
     """du_i/dt term m_j 4 nu (r_ij . nabla_i W_ij) u_ij / ((rho_i + rho_j)(r^2 + eta^2))
-    (Lo & Shao 2002; paper Eq. 15)."""
-    lam = mf * 4.0 * nu * r2 * inv_re / (rho_i + rho_j)
+    (Lo & Shao 2002; paper Eq. 15); inv_d = 1 / ((rho_i + rho_j)(r^2 + eta^2))."""
+    lam = mf * 4.0 * nu * r2 * inv_d
     return lam * du, lam * dw
 
 
 @njit(cache=True, inline="always")
-def artificial_viscosity(mf, alpha, c_i, c_j, h, udotr, inv_re, rho_i, rho_j, dx, dz):
+def artificial_viscosity(mf, alpha, c_i, c_j, h, udotr, inv_d, dx, dz):
     """-(du_i/dt) term m_j Pi_ij nabla_i W_ij for approaching pairs (u_ij . r_ij < 0; the caller
     tests it), Pi_ij = -alpha (c_i + c_j) mu_ij / (rho_i + rho_j), mu_ij = h u_ij . r_ij /
-    (r^2 + eta^2) (Monaghan 1992, with mean sound speed and density written as sums)."""
-    piv = -alpha * (c_i + c_j) * h * udotr * inv_re / (rho_i + rho_j)
+    (r^2 + eta^2) (Monaghan 1992, with mean sound speed and density written as sums);
+    inv_d = 1 / ((rho_i + rho_j)(r^2 + eta^2))."""
+    piv = -alpha * (c_i + c_j) * h * udotr * inv_d
     return mf * piv * dx, mf * piv * dz
 
 

@@ -60,3 +60,16 @@ def test_sound_speed_rule():
     assert c0 == pytest.approx(10.0 * math.sqrt(G * 2.0), rel=1e-15), f"c0 = {c0}, expected 10 sqrt(g H)"
     c0 = sound_speed_c0(10.0, G, 0.1, 3.0)
     assert c0 == pytest.approx(30.0, rel=1e-15), f"c0 = {c0}, expected 10 U_max = 30 (U_max > sqrt(g H))"
+
+
+def test_pressure_power_paths_agree():
+    """gamma = 7 is four multiplications (eos.tait_power), any other gamma a pow call: both give
+    B ((rho/rho0)^gamma - 1), for scalars and for arrays (the snapshot writer's)."""
+    ratios = np.array([0.7, 0.99, 1.0, 1.02, 1.3])
+    for gamma in (7.0, 7.5, 1.4):
+        b = tait_b(C0, RHO0, gamma)
+        ref = b * (ratios ** gamma - 1.0)
+        got = tait_pressure(ratios * RHO0, RHO0, b, gamma)
+        assert np.allclose(got, ref, rtol=1e-13, atol=1e-9), f"gamma {gamma}: {got} against {ref}"
+        for r, p in zip(ratios, ref):
+            assert tait_pressure(r * RHO0, RHO0, b, gamma) == pytest.approx(p, rel=1e-13, abs=1e-9)

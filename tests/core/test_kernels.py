@@ -11,7 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from sphcore.kernels import CUBIC_SPLINE, WENDLAND_C2, kernel_alpha, kernel_f, kernel_w
+from sphcore.kernels import (CUBIC_SPLINE, WENDLAND_C2, kernel_alpha, kernel_f, kernel_f_reciprocal,
+                             kernel_w)
 from sphcore.registry import KERNEL
 
 H = 0.026  # any h: the checks are scale free
@@ -73,6 +74,19 @@ def test_compact_support(name):
     assert np.all(f == 0.0), f"{name}: F at q = {q} is {f} (must be exactly 0)"
     edge = w_of(kernel, (2.0 - 1e-6) * H)[0] / w_of(kernel, 0.0)[0]
     assert edge < 1e-15, f"{name}: W(2h - 1e-6 h) / W(0) = {edge:.2e}: W must go to 0 continuously"
+
+
+@pytest.mark.parametrize("name", ["cubic_spline", "wendland_c2"])
+def test_reciprocal_form_matches_f(name):
+    """kernel_f_reciprocal (the pair loop's one division) returns F and 1/d for 0 <= r < 2h."""
+    kernel = KERNEL.code(name)
+    alpha = kernel_alpha(kernel, H)
+    for r in np.linspace(0.0, 2.0 * H, 201)[:-1]:
+        d = 3.7e-3 * (1.0 + r / H)
+        fac, inv = kernel_f_reciprocal(kernel, float(r), H, alpha, d)
+        ref = kernel_f(kernel, float(r), H, alpha)
+        assert fac == pytest.approx(ref, rel=1e-13), f"{name}: F({r / H:.3f} h) = {fac}, kernel_f {ref}"
+        assert inv == pytest.approx(1.0 / d, rel=1e-14), f"{name}: 1/d = {inv} at q = {r / H:.3f}"
 
 
 @pytest.mark.parametrize("name", ["cubic_spline", "wendland_c2"])

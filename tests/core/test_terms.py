@@ -50,7 +50,7 @@ def test_laminar_viscosity():
     nu = 1e-6
     u_ij = np.array([-1.0, 0.5])
     expected = M * 4.0 * nu * (R_IJ @ GRAD_W) * u_ij / ((RHO_I + RHO_J) * (1.0 + ETA2))
-    got = terms.laminar_viscosity(M * F_Q1, nu, 1.0, INV_RE, RHO_I, RHO_J, *u_ij)
+    got = terms.laminar_viscosity(M * F_Q1, nu, 1.0, INV_RE / (RHO_I + RHO_J), *u_ij)
     assert np.array(got) == approx(expected)
     assert got[0] > 0.0 and got[1] < 0.0                   # i dragged along with j
 
@@ -61,8 +61,8 @@ def test_artificial_viscosity():
     mu = h * (u_ij @ R_IJ) / (1.0 + ETA2)
     pi_ij = -alpha * 0.5 * (c_i + c_j) * mu / (0.5 * (RHO_I + RHO_J))   # Monaghan (1992)
     expected = -M * pi_ij * GRAD_W
-    got = -np.array(terms.artificial_viscosity(M * F_Q1, alpha, c_i, c_j, h, u_ij @ R_IJ, INV_RE,
-                                               RHO_I, RHO_J, *R_IJ))
+    got = -np.array(terms.artificial_viscosity(M * F_Q1, alpha, c_i, c_j, h, u_ij @ R_IJ,
+                                               INV_RE / (RHO_I + RHO_J), *R_IJ))
     assert got == approx(expected)
     assert got[0] < 0.0                                    # braked
 
