@@ -1,4 +1,5 @@
-"""The particle interaction: one gather loop that sums the named terms of `terms` over neighbours.
+"""The particle interaction: one gather per particle, then the named terms of `terms` summed over
+its packed neighbours.
 
 For a fluid particle i, over neighbours j within 2h (all kinds): continuity (paper Eq. 6), pressure
 (Eq. 7), laminar viscosity (Lo & Shao 2002) or artificial viscosity (Monaghan 1992), the SPS stress
@@ -14,15 +15,18 @@ wall or body particle also over open-boundary buffer particles (fluid outside th
 wall beyond an outflow is compressed without end by the fluid that arrives and is converted);
 with mDBC its d rho/dt is zero, its density being the ghost node's (set before each evaluation).
 Every particle is written by one thread only: the loop is race free and bitwise reproducible.
+The SIMD form (`interact`) needs the term loops free of reductions other than sums: the dt term's
+maximum has a loop of its own (with it inside, LLVM did not vectorise the main loop).
 """
 
 import math
 
+import numpy as np
 from numba import njit, prange
 
 from .eos import tait_pressure, tait_sound_speed
 from .kernels import kernel_f_reciprocal
-from .neighbours import N_SEGMENTS, cell_coords, segment, separation
+from .neighbours import N_SEGMENTS, block_capacity, cell_coords, segment, separation
 from .state import (AX, AZ, BOUNDARY_MDBC, CELL, CV, DIFFUSION_FOURTAKAS, DIFFUSION_NONE, DIVR,
                     DRHO, FLUID, INFLOW, INV_RHO, KIND, NTXX, NTXZ, NTZZ, PRHO2, P_ALPHA, P_B,
                     P_C0, P_CI, P_CS, P_DELTA, P_ETA2, P_GAMMA, P_GX, P_GZ, P_H, P_KALPHA, P_M,
@@ -47,9 +51,25 @@ def update_eos(F, prm):
         prho2[i] = (tait_pressure(r, rho0, b, gamma) + pb) * inv * inv
 
 
+# the neighbours of one particle, packed by `interact` into its chunk's rows: separation, velocity
+# difference (and that of the viscous terms), the neighbour's density, 1/rho, P/rho^2 and
+# tau/rho^2, whether it is fluid; then what the term loops share: m_j F_ij, V_j F_ij, 1/d
+(N_DX, N_DZ, N_R2, N_DU, N_DW, N_DUV, N_DWV, N_RHO, N_INV_RHO, N_PRHO2, N_TXX, N_TXZ, N_TZZ,
+ N_FLUID, N_MF, N_VF, N_INV_D, N_CV) = range(18)
+N_PACKED = 18
+CHUNK = 256  # particles per parallel task, each with its own packed rows
+
+
 @njit(cache=True, parallel=True, fastmath=True)
 def interact(F, I, cell_start, g, gi, prm, iprm):
-    """Fill AX, AZ (fluid: with gravity), DRHO, CV and the new SPS stress NTXX..NTZZ."""
+    """Fill AX, AZ (fluid: with gravity), DRHO, CV and the new SPS stress NTXX..NTZZ.
+
+    Per particle, one pass over the block of cells packs the neighbours within 2h into its
+    chunk's rows (`N_PACKED`; chunks of CHUNK particles are the parallel tasks); then each group
+    of terms is one loop over the packed rows with no gather and no branch on the pair, which
+    LLVM turns into SIMD code (AVX2: four pairs at a time). The sums' order is fixed by the
+    particle order alone: results do not depend on the thread count.
+    """
     n = F.shape[1]
     h, m, eta2 = prm[P_H], prm[P_M], prm[P_ETA2]
     h2x4 = 4.0 * h * h
@@ -71,95 +91,120 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     prho2, inv_rho, ub, wb = F[PRHO2], F[INV_RHO], F[UB], F[WB]
     txx, txz, tzz = F[TXX], F[TXZ], F[TZZ]
     kind, cell = I[KIND], I[CELL]
-    for i in prange(n):
-        xi, zi, ui, wi, rhoi = x[i], z[i], u[i], w[i], rho[i]
-        pi_ = prho2[i]
-        csi = tait_sound_speed(rhoi, rho0, c0, gamma) if artificial else 0.0
-        inv_rhoi = inv_rho[i]
-        txxi, txzi, tzzi = txx[i] * inv_rhoi, txz[i] * inv_rhoi, tzz[i] * inv_rhoi
-        fluid_i = kind[i] == FLUID
-        solid_i = kind[i] < INFLOW and not fluid_i  # a wall or body particle
-        uvi, wvi = (ub[i], wb[i]) if mirrored and solid_i else (ui, wi)
-        cx, cz = cell_coords(cell[i], gi)
-        ax = az = drho = cvmax = 0.0
-        dudx = dudz = dwdx = dwdz = 0.0
-        gcx = gcz = div_r = 0.0
-        for seg in range(N_SEGMENTS):
-            j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
-            for j in range(j0, j1):
-                fluid_j = kind[j] == FLUID
-                if j == i or not (fluid_i or fluid_j or (solid_i and kind[j] >= INFLOW)):
-                    continue
-                dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
-                if r2 >= h2x4:
-                    continue
-                du, dw = ui - u[j], wi - w[j]
-                rhoj = rho[j]
-                inv_rhoj = inv_rho[j]
-                rho_sum = rhoi + rhoj
+    capacity = block_capacity(cell_start)
+    for chunk in prange((n + CHUNK - 1) // CHUNK):
+        nb = np.empty((N_PACKED, capacity))  # this chunk's packed neighbours
+        for i in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
+            xi, zi, ui, wi, rhoi = x[i], z[i], u[i], w[i], rho[i]
+            pi_ = prho2[i]
+            inv_rhoi = inv_rho[i]
+            txxi, txzi, tzzi = txx[i] * inv_rhoi, txz[i] * inv_rhoi, tzz[i] * inv_rhoi
+            fluid_i = kind[i] == FLUID
+            solid_i = kind[i] < INFLOW and not fluid_i  # a wall or body particle
+            uvi, wvi = (ub[i], wb[i]) if mirrored and solid_i else (ui, wi)
+            cx, cz = cell_coords(cell[i], gi)
+            k = 0
+            for seg in range(N_SEGMENTS):
+                j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
+                for j in range(j0, j1):
+                    fluid_j = kind[j] == FLUID
+                    if j == i or not (fluid_i or fluid_j or (solid_i and kind[j] >= INFLOW)):
+                        continue
+                    dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
+                    if r2 >= h2x4:
+                        continue
+                    du, dw = ui - u[j], wi - w[j]
+                    duv, dwv = du, dw
+                    if mirrored and not (fluid_i and fluid_j):
+                        solid_j = not fluid_j and kind[j] < INFLOW
+                        duv = uvi - (ub[j] if solid_j else u[j])
+                        dwv = wvi - (wb[j] if solid_j else w[j])
+                    inv_rhoj = inv_rho[j]
+                    nb[N_DX, k], nb[N_DZ, k], nb[N_R2, k] = dx, dz, r2
+                    nb[N_DU, k], nb[N_DW, k], nb[N_DUV, k], nb[N_DWV, k] = du, dw, duv, dwv
+                    nb[N_RHO, k], nb[N_INV_RHO, k], nb[N_PRHO2, k] = rho[j], inv_rhoj, prho2[j]
+                    nb[N_TXX, k] = txx[j] * inv_rhoj
+                    nb[N_TXZ, k] = txz[j] * inv_rhoj
+                    nb[N_TZZ, k] = tzz[j] * inv_rhoj
+                    nb[N_FLUID, k] = 1.0 if fluid_j else 0.0
+                    k += 1
+            ax = az = drho = 0.0
+            for q in range(k):  # continuity, pressure, laminar viscosity, SPS stress
+                dx, dz, r2 = nb[N_DX, q], nb[N_DZ, q], nb[N_R2, q]
+                du, dw = nb[N_DU, q], nb[N_DW, q]
+                rho_sum = rhoi + nb[N_RHO, q]
                 fac, inv_d = kernel_f_reciprocal(kernel, math.sqrt(r2), h, kalpha,
                                                  (r2 + eta2) * rho_sum)
-                inv_re = inv_d * rho_sum
                 udotr = du * dx + dw * dz
-                duv, dwv = du, dw  # the velocity difference of the viscous terms
-                if mirrored and not (fluid_i and fluid_j):
-                    solid_j = not fluid_j and kind[j] < INFLOW
-                    duv = uvi - (ub[j] if solid_j else u[j])
-                    dwv = wvi - (wb[j] if solid_j else w[j])
                 drho += continuity_rate(m, udotr, fac)
                 mf = m * fac
-                px, pz = pressure_acceleration(mf, pi_, prho2[j], dx, dz)
+                px, pz = pressure_acceleration(mf, pi_, nb[N_PRHO2, q], dx, dz)
                 ax -= px
                 az -= pz
-                if artificial:
-                    if udotr < 0.0:
-                        csj = tait_sound_speed(rhoj, rho0, c0, gamma)
-                        vx, vz = artificial_viscosity(mf, alpha, csi, csj, h, udotr, inv_d, dx,
-                                                      dz)
-                        ax -= vx
-                        az -= vz
-                else:
-                    vx, vz = laminar_viscosity(mf, nu, r2, inv_d, duv, dwv)
+                if not artificial:
+                    vx, vz = laminar_viscosity(mf, nu, r2, inv_d, nb[N_DUV, q], nb[N_DWV, q])
                     ax += vx
                     az += vz
                 if sps:
-                    tx, tz = sps_stress_divergence(mf, txxi, txzi, tzzi, txx[j] * inv_rhoj,
-                                                   txz[j] * inv_rhoj, tzz[j] * inv_rhoj, dx, dz)
+                    tx, tz = sps_stress_divergence(mf, txxi, txzi, tzzi, nb[N_TXX, q], nb[N_TXZ, q],
+                                                   nb[N_TZZ, q], dx, dz)
                     ax += tx
                     az += tz
-                cvmax = max(cvmax, convective_dt_term(h, udotr, inv_re))
-                if not fluid_i:
-                    continue
-                if sps:
-                    gxx, gxz, gzx, gzz = velocity_gradient(mf * inv_rhoj, duv, dwv, dx, dz)
+                nb[N_MF, q] = mf
+                nb[N_VF, q] = mf * nb[N_INV_RHO, q]
+                nb[N_INV_D, q] = inv_d
+                nb[N_CV, q] = convective_dt_term(h, udotr, inv_d * rho_sum)
+            if artificial:
+                csi = tait_sound_speed(rhoi, rho0, c0, gamma)
+                for q in range(k):
+                    udotr = nb[N_DU, q] * nb[N_DX, q] + nb[N_DW, q] * nb[N_DZ, q]
+                    if udotr < 0.0:
+                        csj = tait_sound_speed(nb[N_RHO, q], rho0, c0, gamma)
+                        vx, vz = artificial_viscosity(nb[N_MF, q], alpha, csi, csj, h, udotr,
+                                                      nb[N_INV_D, q], nb[N_DX, q], nb[N_DZ, q])
+                        ax -= vx
+                        az -= vz
+            cvmax = 0.0
+            for q in range(k):
+                cvmax = max(cvmax, nb[N_CV, q])
+            if fluid_i and diffusion != DIFFUSION_NONE:
+                fourtakas = diffusion == DIFFUSION_FOURTAKAS
+                for q in range(k):
+                    drho_ji = nb[N_RHO, q] - rhoi
+                    if fourtakas:
+                        drho_ji -= hydrostatic_density_difference(rho0, hydro, gamma, nb[N_DZ, q])
+                    drho -= nb[N_FLUID, q] * density_diffusion(ddt, drho_ji, nb[N_MF, q],
+                                                               nb[N_INV_RHO, q])
+            # mDBC sets a wall's density (sphcore.mdbc)
+            F[DRHO, i] = 0.0 if mdbc and solid_i else drho
+            F[CV, i] = cvmax
+            F[AX, i] = ax + gx if fluid_i else ax
+            F[AZ, i] = az + gz if fluid_i else az
+            if shifting and fluid_i:
+                gcx = gcz = div_r = 0.0
+                for q in range(k):
+                    cgx, cgz = concentration_gradient(nb[N_VF, q], nb[N_DX, q], nb[N_DZ, q])
+                    gcx += cgx
+                    gcz += cgz
+                    div_r += position_divergence(nb[N_VF, q], nb[N_R2, q])
+                F[SHX, i] = gcx
+                F[SHZ, i] = gcz
+                F[DIVR, i] = div_r
+            if sps and fluid_i:
+                dudx = dudz = dwdx = dwdz = 0.0
+                for q in range(k):
+                    gxx, gxz, gzx, gzz = velocity_gradient(nb[N_VF, q], nb[N_DUV, q], nb[N_DWV, q],
+                                                           nb[N_DX, q], nb[N_DZ, q])
                     dudx += gxx
                     dudz += gxz
                     dwdx += gzx
                     dwdz += gzz
-                if shifting:
-                    cgx, cgz = concentration_gradient(mf * inv_rhoj, dx, dz)
-                    gcx += cgx
-                    gcz += cgz
-                    div_r += position_divergence(mf * inv_rhoj, r2)
-                if diffusion != DIFFUSION_NONE and fluid_j:
-                    drho_ji = rhoj - rhoi
-                    if diffusion == DIFFUSION_FOURTAKAS:
-                        drho_ji -= hydrostatic_density_difference(rho0, hydro, gamma, dz)
-                    drho -= density_diffusion(ddt, drho_ji, mf, inv_rhoj)
-        F[DRHO, i] = 0.0 if mdbc and solid_i else drho  # mDBC sets a wall's density (sphcore.mdbc)
-        F[CV, i] = cvmax
-        F[AX, i] = ax + gx if fluid_i else ax
-        F[AZ, i] = az + gz if fluid_i else az
-        if shifting and fluid_i:
-            F[SHX, i] = gcx
-            F[SHZ, i] = gcz
-            F[DIVR, i] = div_r
-        if sps and fluid_i:
-            F[NTXX, i], F[NTXZ, i], F[NTZZ, i] = sps_stress(dudx, dudz, dwdx, dwdz, cs_d2, ci_d2)
-        else:
-            F[NTXX, i] = 0.0
-            F[NTXZ, i] = 0.0
-            F[NTZZ, i] = 0.0
+                F[NTXX, i], F[NTXZ, i], F[NTZZ, i] = sps_stress(dudx, dudz, dwdx, dwdz, cs_d2,
+                                                                ci_d2)
+            else:
+                F[NTXX, i] = 0.0
+                F[NTXZ, i] = 0.0
+                F[NTZZ, i] = 0.0
 
 
 @njit(cache=True, parallel=True)

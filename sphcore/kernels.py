@@ -55,14 +55,16 @@ def kernel_f(kernel, r, h, alpha):
 
 @njit(cache=True, inline="always")
 def kernel_f_reciprocal(kernel, r, h, alpha, d):
-    """(F, 1/d) for 0 <= r < 2h and d > 0 with one division: the pair loop needs both, and the
-    cubic spline's outer branch F = -0.75 alpha (2 - q)^2 / (h r) takes 1/r from 1/(d r)."""
+    """(F, 1/d) for 0 <= r < 2h and d > 0 with one division and no branch on r (SIMD loops):
+    the cubic spline's outer piece F = -0.75 alpha (2 - q)^2 / (h r) takes 1/r from 1/(d r).
+    r is floored at 1e-12 h for that division (a coincident pair takes the inner piece)."""
     q = r / h
+    rr = max(r, 1e-12 * h)
+    inv = 1.0 / (d * rr)
     if kernel == CUBIC_SPLINE:
-        if q <= 1.0:
-            return alpha * (-3.0 + 2.25 * q) / (h * h), 1.0 / d
         t = 2.0 - q
-        inv = 1.0 / (d * r)
-        return -0.75 * alpha * t * t * d * inv / h, inv * r
+        inner = alpha * (-3.0 + 2.25 * q) / (h * h)
+        outer = -0.75 * alpha * t * t * d * inv / h
+        return inner if q <= 1.0 else outer, inv * rr
     t = 1.0 - 0.5 * q
-    return -5.0 * alpha * t * t * t / (h * h), 1.0 / d
+    return -5.0 * alpha * t * t * t / (h * h), inv * rr

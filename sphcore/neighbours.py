@@ -165,6 +165,16 @@ def _permute_rows(F, I, rows, perm, fscratch, iscratch):
             irow[k] = iscratch[k]
 
 
+@njit(cache=True)
+def block_capacity(cell_start):
+    """At most this many particles lie in one block of (2 REACH + 1)^2 cells: the block's cells
+    times the fullest cell's count."""
+    fullest = 0
+    for c in range(cell_start.size - 1):
+        fullest = max(fullest, cell_start[c + 1] - cell_start[c])
+    return (2 * REACH + 1) ** 2 * max(fullest, 1)
+
+
 @njit(cache=True, inline="always")
 def cell_coords(c, gi):
     """(cx, cz) of cell number c = cz * ncx + cx."""
