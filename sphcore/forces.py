@@ -60,7 +60,10 @@ N_PACKED = 18
 CHUNK = 256  # particles per parallel task, each with its own packed rows
 
 
-@njit(cache=True, parallel=True, fastmath=True)
+# fastmath only as far as SIMD sums need it (reassociation; signed zeros): with all of it, a run
+# that compiled this kernel and one that loaded it from numba's cache differed in the last bits
+# with the Wendland kernel (tests/core/test_reproducible.py)
+@njit(cache=True, parallel=True, fastmath={"reassoc", "nsz"})
 def interact(F, I, cell_start, g, gi, prm, iprm):
     """Fill AX, AZ (fluid: with gravity), DRHO, CV and the new SPS stress NTXX..NTZZ.
 

@@ -212,3 +212,12 @@ def test_segments_still_find_the_pairs_after_moves_within_the_margin(name):
     within, _, _ = brute_pairs(F[S.X, by_pid], F[S.Z, by_pid], 2 * h,
                                (xmax - xmin) * px, (zmax - zmin) * pz)
     assert np.array_equal(count > 0, within) and count.max() == 1
+
+
+def test_block_capacity_bounds_every_block():
+    """The packed rows of `forces.interact` hold any block: (2 REACH + 1)^2 cells times the
+    fullest cell, at least one particle a cell."""
+    from sphcore.neighbours import REACH, block_capacity
+    cell_start = np.array([0, 3, 3, 10, 12], dtype=np.int32)   # cells of 3, 0, 7, 2 particles
+    assert block_capacity(cell_start) == (2 * REACH + 1) ** 2 * 7
+    assert block_capacity(np.zeros(5, dtype=np.int32)) == (2 * REACH + 1) ** 2
