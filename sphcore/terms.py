@@ -3,7 +3,8 @@
 Notation (docs/design.md): r_ij = r_i - r_j = (dx, dz), u_ij = u_i - u_j = (du, dw),
 nabla_i W_ij = r_ij F_ij with F = (dW/dr)/r (`kernels.kernel_f`), mf = m_j F_ij,
 V_j = m_j / rho_j, inv_re = 1 / (r^2 + eta^2) with eta^2 = 0.01 h^2,
-inv_d = inv_re / (rho_i + rho_j) (one division a pair gives F and both: `kernels.kernel_f_reciprocal`).
+inv_d = inv_re / (rho_i + rho_j) (one division a pair gives F and both:
+`kernels.kernel_f_reciprocal`).
 Each function returns the contribution of one neighbour j to particle i; the caller sums them.
 """
 

@@ -8,9 +8,9 @@ import pytest
 from numba import njit
 
 from sphcore import state as S
-from sphcore.neighbours import (GI_NCX, GI_NCZ, N_SEGMENTS, REACH, cell_coords, cell_xz,
-                                SORTED_F_ROWS, counting_sort, make_grid, segment, separation,
-                                wrap_periodic)
+from sphcore.neighbours import (GI_NCX, GI_NCZ, N_SEGMENTS, REACH, SORTED_F_ROWS, block_capacity,
+                                cell_coords, cell_xz, counting_sort, make_grid, segment,
+                                separation, wrap_periodic)
 
 
 def sorted_state(x, z, g, gi, blocks=2):
@@ -217,7 +217,6 @@ def test_segments_still_find_the_pairs_after_moves_within_the_margin(name):
 def test_block_capacity_bounds_every_block():
     """The packed rows of `forces.interact` hold any block: (2 REACH + 1)^2 cells times the
     fullest cell, at least one particle a cell."""
-    from sphcore.neighbours import REACH, block_capacity
     cell_start = np.array([0, 3, 3, 10, 12], dtype=np.int32)   # cells of 3, 0, 7, 2 particles
     assert block_capacity(cell_start) == (2 * REACH + 1) ** 2 * 7
     assert block_capacity(np.zeros(5, dtype=np.int32)) == (2 * REACH + 1) ** 2
