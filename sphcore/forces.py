@@ -67,10 +67,12 @@ CHUNK = 256  # particles per parallel task, each with its own packed rows
 def interact(F, I, cell_start, g, gi, prm, iprm):
     """Fill AX, AZ (fluid: with gravity), DRHO, CV and the new SPS stress NTXX..NTZZ.
 
-    Per particle, one pass over the block of cells packs the neighbours within 2h into its
-    chunk's rows (`N_PACKED`; chunks of CHUNK particles are the parallel tasks); then each group
-    of terms is one loop over the packed rows with no gather and no branch on the pair, which
-    LLVM turns into SIMD code (AVX2: four pairs at a time). The sums' order is fixed by the
+    Per particle, one pass over the block of cells finds the neighbours within 2h and packs their
+    separations and numbers into its chunk's rows (`N_PACKED`; chunks of CHUNK particles are the
+    parallel tasks), a second gathers their values (one short loop per option: with the options'
+    branches in one loop it was slower); then each group of terms is one loop over the packed
+    rows with no gather and no branch on the pair, which LLVM turns into SIMD code (AVX2: four
+    pairs at a time). The sums' order is fixed by the
     particle order alone: results do not depend on the thread count.
     """
     n = F.shape[1]
@@ -94,9 +96,11 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     prho2, inv_rho, ub, wb = F[PRHO2], F[INV_RHO], F[UB], F[WB]
     txx, txz, tzz = F[TXX], F[TXZ], F[TZZ]
     kind, cell = I[KIND], I[CELL]
+    ruv, rwv = (N_DUV, N_DWV) if mirrored else (N_DU, N_DW)  # rows of the viscous u_ij
     capacity = block_capacity(cell_start)
     for chunk in prange((n + CHUNK - 1) // CHUNK):
         nb = np.empty((N_PACKED, capacity))  # this chunk's packed neighbours
+        idx = np.empty(capacity, dtype=np.int64)  # and their particle numbers
         for i in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
             xi, zi, ui, wi, rhoi = x[i], z[i], u[i], w[i], rho[i]
             pi_ = prho2[i]
@@ -107,30 +111,34 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
             uvi, wvi = (ub[i], wb[i]) if mirrored and solid_i else (ui, wi)
             cx, cz = cell_coords(cell[i], gi)
             k = 0
-            for seg in range(N_SEGMENTS):
+            for seg in range(N_SEGMENTS):  # pass 1: which candidates are neighbours
                 j0, j1, sx, sz = segment(seg, cx, cz, cell_start, g, gi)
                 for j in range(j0, j1):
-                    fluid_j = kind[j] == FLUID
-                    if j == i or not (fluid_i or fluid_j or (solid_i and kind[j] >= INFLOW)):
-                        continue
+                    kj = kind[j]
                     dx, dz, r2 = separation(xi, zi, x[j], z[j], sx, sz)
-                    if r2 >= h2x4:
+                    if r2 >= h2x4 or j == i or not (fluid_i or kj == FLUID
+                                                    or (solid_i and kj >= INFLOW)):
                         continue
-                    du, dw = ui - u[j], wi - w[j]
-                    duv, dwv = du, dw
-                    if mirrored and not (fluid_i and fluid_j):
-                        solid_j = not fluid_j and kind[j] < INFLOW
-                        duv = uvi - (ub[j] if solid_j else u[j])
-                        dwv = wvi - (wb[j] if solid_j else w[j])
-                    inv_rhoj = inv_rho[j]
+                    idx[k] = j
                     nb[N_DX, k], nb[N_DZ, k], nb[N_R2, k] = dx, dz, r2
-                    nb[N_DU, k], nb[N_DW, k], nb[N_DUV, k], nb[N_DWV, k] = du, dw, duv, dwv
-                    nb[N_RHO, k], nb[N_INV_RHO, k], nb[N_PRHO2, k] = rho[j], inv_rhoj, prho2[j]
-                    nb[N_TXX, k] = txx[j] * inv_rhoj
-                    nb[N_TXZ, k] = txz[j] * inv_rhoj
-                    nb[N_TZZ, k] = tzz[j] * inv_rhoj
-                    nb[N_FLUID, k] = 1.0 if fluid_j else 0.0
                     k += 1
+            for q in range(k):  # pass 2: their values, one loop per option
+                j = idx[q]
+                nb[N_DU, q], nb[N_DW, q] = ui - u[j], wi - w[j]
+                nb[N_RHO, q], nb[N_INV_RHO, q], nb[N_PRHO2, q] = rho[j], inv_rho[j], prho2[j]
+            if sps:
+                for q in range(k):
+                    j = idx[q]
+                    nb[N_TXX, q] = txx[j] * inv_rho[j]
+                    nb[N_TXZ, q] = txz[j] * inv_rho[j]
+                    nb[N_TZZ, q] = tzz[j] * inv_rho[j]
+            if mirrored:  # UB, WB of a fluid or buffer particle are its U, W (sphcore.mdbc)
+                for q in range(k):
+                    j = idx[q]
+                    nb[N_DUV, q], nb[N_DWV, q] = uvi - ub[j], wvi - wb[j]
+            if diffusion != DIFFUSION_NONE:
+                for q in range(k):
+                    nb[N_FLUID, q] = 1.0 if kind[idx[q]] == FLUID else 0.0
             ax = az = drho = 0.0
             for q in range(k):  # continuity, pressure, laminar viscosity, SPS stress
                 dx, dz, r2 = nb[N_DX, q], nb[N_DZ, q], nb[N_R2, q]
@@ -145,7 +153,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
                 ax -= px
                 az -= pz
                 if not artificial:
-                    vx, vz = laminar_viscosity(mf, nu, r2, inv_d, nb[N_DUV, q], nb[N_DWV, q])
+                    vx, vz = laminar_viscosity(mf, nu, r2, inv_d, nb[ruv, q], nb[rwv, q])
                     ax += vx
                     az += vz
                 if sps:
@@ -196,7 +204,7 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
             if sps and fluid_i:
                 dudx = dudz = dwdx = dwdz = 0.0
                 for q in range(k):
-                    gxx, gxz, gzx, gzz = velocity_gradient(nb[N_VF, q], nb[N_DUV, q], nb[N_DWV, q],
+                    gxx, gxz, gzx, gzz = velocity_gradient(nb[N_VF, q], nb[ruv, q], nb[rwv, q],
                                                            nb[N_DX, q], nb[N_DZ, q])
                     dudx += gxx
                     dudz += gxz

@@ -37,7 +37,7 @@ from .kernels import kernel_f, kernel_w
 from .neighbours import G_LX, G_LZ, G_X0, G_Z0, GI_PX, GI_PZ, N_SEGMENTS, cell_xz, segment, separation
 from .state import (BODY, FLUID, GHX, GHZ, INFLOW, KIND, P_H, P_KALPHA, P_M, P_RHO0,
                     Q_BOUNDARY_VELOCITY, Q_KERNEL, RHO, U, UB, VELOCITY_FREE_SLIP, VELOCITY_NO_SLIP,
-                    W, WALL, WB, X, Z)
+                    VELOCITY_WALL, W, WALL, WB, X, Z)
 
 # |det A| of the dimensionless system (about 1 with a full kernel support), as DualSPHysics
 MDBC_DET_MIN = 1e-3
@@ -54,9 +54,10 @@ def _wrap(v, lo, length, periodic):
 @njit(cache=True, parallel=True)
 def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
     """Set every wall and body particle's density from its ghost node, and with no-slip or free
-    slip its viscous velocity UB, WB (module docstring); open-boundary buffers set their own
-    (sphcore.openbc). Without fastmath: with it, a run that compiled this kernel and one that
-    loaded it from numba's cache differed in the last bits (tests/core/test_reproducible.py)."""
+    slip its viscous velocity UB, WB (module docstring), that of any other particle being its U, W;
+    open-boundary buffers set their own density and velocity (sphcore.openbc). Without fastmath:
+    with it, a run that compiled this kernel and one that loaded it from numba's cache differed
+    in the last bits (tests/core/test_reproducible.py)."""
     n = F.shape[1]
     h, m, kalpha, kernel, rho0 = prm[P_H], prm[P_M], prm[P_KALPHA], iprm[Q_KERNEL], prm[P_RHO0]
     h2x4 = 4.0 * h * h
@@ -65,6 +66,8 @@ def mdbc_density(F, I, cell_start, g, gi, prm, iprm):
     velocity = iprm[Q_BOUNDARY_VELOCITY]
     for i in prange(n):
         if kind[i] != WALL and kind[i] != BODY:
+            if velocity != VELOCITY_WALL:  # the pair loop reads UB, WB of every neighbour
+                F[UB, i], F[WB, i] = vel_u[i], vel_w[i]
             continue
         nx, nz = F[GHX, i], F[GHZ, i]
         xg = _wrap(x[i] + nx, g[G_X0], g[G_LX], gi[GI_PX] != 0)
