@@ -74,6 +74,20 @@ def test_stokes_wave_half_wave_from_crest_to_trough():
     assert len(xs) == 2 and 2 * (xs[1] - xs[0]) < 0.9 * lam   # the bias crest_to_trough avoids
 
 
+@pytest.mark.parametrize("ka", [0.1, 0.17])
+def test_half_wave_crossings_short_by_ka_over_pi(ka):
+    # second-order Stokes crest: zero at theta = +-(pi/2 - ka/2), so the crest spans
+    # lambda/2 (1 - ka/pi) at the mean level (docs/verification.md, "The flume's wavelength")
+    lam = 2.0
+    k = 2 * math.pi / lam
+    a = ka / k
+    xi = np.linspace(0.0, 0.9 * lam, 9001)              # trough, crest, no second trough
+    zeta = -a * np.cos(k * xi) + 0.5 * k * a**2 * np.cos(2 * k * xi)
+    got, how = metrics.wavelength(xi, zeta, hysteresis=0.1 * a)
+    assert how == "half_wave_zero_crossings"
+    assert got == pytest.approx(lam * (1 - ka / math.pi), rel=1e-3)
+
+
 def test_hysteresis_ignores_noise_about_zero():
     rng = np.random.default_rng(1)
     x = np.linspace(0, 1, 200)
