@@ -5,7 +5,8 @@ falls at Fr_T = 2.0-2.5 and levels off beyond; the wavelength and the wave slope
 theory at Fr_T >= 2.5. Section 7: the rooster tail grows with Fr_L. Each claim gets what the
 numbers say (``numbers``: agree / disagree / no data) and a ``verdict`` that also weighs the
 evidence: "inconclusive" where a case it rests on has a non-stationary window or a max RMS below
-its noise floor, or where the bootstrap intervals (sphcore.study.uncertainty) overlap so that
+its noise floor (or, for the wavelength, was measured from one crest's width: `half_wave_caveat`),
+or where the bootstrap intervals (sphcore.study.uncertainty) overlap so that
 the order is not resolved. Tolerances are config values (``claims`` in config/config.yaml).
 
 The Fr_L gauges are judged on whether they reach the first crest of the wake: the highest
@@ -50,6 +51,16 @@ def quality(rows) -> list[str]:
         if bad:
             out.append(f"{reason}: {', '.join(bad)}")
     return out
+
+
+def half_wave_caveat(rows) -> list[str]:
+    """The cases whose wavelength is twice the first crest's width at the mean level
+    (metrics.wavelength's last resort, a gauge shorter than a wave): a steep crest is narrower
+    than half a wave, by ka/pi for a second-order Stokes wave (5 % at ka = 0.17), so those
+    numbers cannot settle a claim."""
+    bad = [r["case"] for r in rows if r.get("wavelength_method") == "half_wave_zero_crossings"]
+    return ([f"half-wave crossings (a steep crest reads short by ka/pi): {', '.join(bad)}"]
+            if bad else [])
 
 
 def verdict(agree: bool | None, resolved: bool, caveats: list[str]) -> tuple[str, str]:
@@ -145,6 +156,8 @@ def _linear_claims(table, unc, tol) -> list[dict]:
                          f"{v[0] / ref:.3f}")
         agree = None if not ok else (all(ok) and not missing)
         caveats = quality([r for _, r in fast.iterrows()])
+        if name == "wavelength":
+            caveats += half_wave_caveat([r for _, r in fast.iterrows()])
         note = ("; ".join(caveats) + ". ") if caveats else ""
         out.append(dict(zip(COLUMNS, (
             f"{name} follows linear theory at Fr_T >= 2.5", "6.2",

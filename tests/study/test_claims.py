@@ -83,6 +83,19 @@ def test_wavelength_off_linear_theory_disagrees():
     assert got["wave slope follows linear theory at Fr_T >= 2.5"] == "disagrees"
 
 
+def test_wavelength_from_one_crest_width_is_inconclusive():
+    table = sweep()
+    table["wavelength_method"] = "crest_to_trough"
+    got, _ = verdicts(table)
+    assert got["wavelength follows linear theory at Fr_T >= 2.5"] == "agrees"
+    table.loc[table["case"] == transom.fr_t_name(2.5), "wavelength_method"] = "half_wave_zero_crossings"
+    got, rows = verdicts(table)
+    assert got["wavelength follows linear theory at Fr_T >= 2.5"] == "inconclusive"
+    evidence = rows.set_index("claim").loc["wavelength follows linear theory at Fr_T >= 2.5", "evidence"]
+    assert "half-wave crossings" in evidence and transom.fr_t_name(2.5) in evidence
+    assert got["wave slope follows linear theory at Fr_T >= 2.5"] == "agrees"
+
+
 def test_rooster_tail_crest_is_found_inside_the_gauge_or_its_absence_said():
     xi = np.linspace(0.025, 2.0, 40)
     crest = pd.DataFrame({"xi_m": xi, "zeta_mean_m": -0.05 + 0.1 * np.exp(-((xi - 1.0) / 0.3) ** 2)})
