@@ -72,8 +72,8 @@ def interact(F, I, cell_start, g, gi, prm, iprm):
     parallel tasks), a second gathers their values (one short loop per option: with the options'
     branches in one loop it was slower); then each group of terms is one loop over the packed
     rows with no gather and no branch on the pair, which LLVM turns into SIMD code (AVX2: four
-    pairs at a time). The sums' order is fixed by the
-    particle order alone: results do not depend on the thread count.
+    pairs at a time). The sums' order is fixed by the particle order alone: results do not
+    depend on the thread count.
     """
     n = F.shape[1]
     h, m, eta2 = prm[P_H], prm[P_M], prm[P_ETA2]
