@@ -4,7 +4,8 @@ Tables written by :func:`extract_case` (xi = distance behind the transom, zeta =
 the still-water line, Z_FS - Z_T = surface above the transom's lower edge, as the paper plots):
 
 * mean_profile.csv   xi_m, xi_over_T, zeta_mean_m, z_fs_minus_z_t_m, std_m, rms_over_T,
-                     drift_m (linear drift over the window), detrended_rms_over_T, valid_fraction
+                     drift_m (linear drift over the window), drift_se_m (its standard error in
+                     correlated noise), detrended_rms_over_T, valid_fraction
 * timeseries.csv     t_s, in_window, xi_m, z_surface_m, zeta_m (long form, every gauge sample)
 * profiles.csv       t_s, xi_m, zeta_m, z_fs_minus_z_t_m (instantaneous profiles in the window)
 * force.csv          t_s, fx_N_per_m, fz_N_per_m, drag_N_per_m, in_window
@@ -125,6 +126,7 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) ->
     pd.DataFrame({"xi_m": xi, "xi_over_T": xi / T, "zeta_mean_m": zbar - still,
                   "z_fs_minus_z_t_m": zbar - plan.transom_z_m, "std_m": rms * T,
                   "rms_over_T": rms, "drift_m": metrics.drift_profile(t, z, mask),
+                  "drift_se_m": metrics.drift_standard_error(t, z, mask),
                   "detrended_rms_over_T": metrics.detrended_rms_profile(t, z, mask, T),
                   "valid_fraction": valid}).to_csv(out["mean_profile"], index=False)
 

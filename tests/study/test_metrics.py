@@ -127,8 +127,8 @@ def test_extract_and_case_metrics_on_a_fake_result(tmp_path, setup):
     surface.extract_case(tmp_path / "r.h5", plan, out, instantaneous=3)
     prof = pd.read_csv(out["mean_profile"])
     assert list(prof.columns) == ["xi_m", "xi_over_T", "zeta_mean_m", "z_fs_minus_z_t_m",
-                                  "std_m", "rms_over_T", "drift_m", "detrended_rms_over_T",
-                                  "valid_fraction"]
+                                  "std_m", "rms_over_T", "drift_m", "drift_se_m",
+                                  "detrended_rms_over_T", "valid_fraction"]
     # the window covers 4 periods: mean and RMS of the sine to within the sampling
     assert prof.zeta_mean_m.to_numpy() == pytest.approx(-T * np.cos(2 * np.pi * prof.xi_m / lam), abs=4e-4)
     assert prof.rms_over_T.to_numpy() == pytest.approx(a / math.sqrt(2) / T, rel=0.06)
@@ -237,6 +237,57 @@ def test_drift_of_a_sine_over_whole_periods_by_hand():
     z = a * np.sin(2 * np.pi * t / period)[:, None]
     drift = metrics.drift_profile(t, z, np.ones(len(t), bool))[0]
     assert drift == pytest.approx(-6 * a / (math.pi * n), rel=1e-3)
+
+
+def test_drift_standard_error_by_hand():
+    # white residuals about a line: r1 clipped to 0, so SE(b) = sqrt(s^2 / S_tt); samples +-e
+    # alternate (lag-1 autocorrelation -1 -> 0), s^2 = n e^2 / (n - 2), S_tt = sum (t - tm)^2
+    n, e = 11, 0.01
+    t = np.linspace(0.0, 1.0, n)
+    z = (0.2 + 0.03 * t + e * (-1.0) ** np.arange(n))[:, None]
+    stt = np.sum((t - t.mean()) ** 2)
+    # the fitted line absorbs a little of the alternation: compute the residuals as the test does
+    b = np.sum((t - t.mean()) * (z[:, 0] - z[:, 0].mean())) / stt
+    res = z[:, 0] - z[:, 0].mean() - b * (t - t.mean())
+    expected = math.sqrt(np.sum(res**2) / (n - 2) / stt) * 1.0
+    assert metrics.drift_standard_error(t, z, np.ones(n, bool))[0] == pytest.approx(expected, rel=1e-12)
+    # AR(1) residuals: the variance inflation (1 + r1) / (1 - r1), with r1 the residuals' own
+    rng = np.random.default_rng(3)
+    w = np.zeros(400)
+    for i in range(1, 400):
+        w[i] = 0.8 * w[i - 1] + rng.standard_normal()
+    t = np.linspace(0.0, 4.0, 400)
+    zc = w[:, None]
+    b = np.sum((t - t.mean()) * (w - w.mean())) / np.sum((t - t.mean()) ** 2)
+    r = w - w.mean() - b * (t - t.mean())
+    r1 = np.sum(r[1:] * r[:-1]) / np.sum(r**2)
+    white = math.sqrt(np.sum(r**2) / 398 / np.sum((t - t.mean()) ** 2)) * 4.0
+    se = metrics.drift_standard_error(t, zc, np.ones(400, bool))[0]
+    assert 0.6 < r1 < 0.9 and se == pytest.approx(white * math.sqrt((1 + r1) / (1 - r1)), rel=1e-12)
+    # a perfect line: zero error; two samples: NaN
+    assert metrics.drift_standard_error(t, (0.1 * t)[:, None], np.ones(400, bool))[0] == pytest.approx(0.0, abs=1e-15)
+    assert np.isnan(metrics.drift_standard_error(t[:2], zc[:2], np.ones(2, bool))[0])
+
+
+def test_drift_of_ar1_noise_is_a_few_standard_errors():
+    # 200 columns of AR(1) noise (r1 = 0.8, the gauge's ~0.85): the issue's RMS/2 test fails
+    # some column in most windows of 200 samples, yet no drift exceeds ~4 standard errors
+    rng = np.random.default_rng(7)
+    n, cols = 200, 200
+    w = np.zeros((n, cols))
+    for i in range(1, n):
+        w[i] = 0.8 * w[i - 1] + 0.6 * rng.standard_normal(cols)
+    t = np.linspace(0.0, 1.0, n)
+    mask = np.ones(n, bool)
+    drift = metrics.drift_profile(t, w, mask)
+    res = metrics.stationarity(drift, metrics.rms_profile(w, mask, 1.0), 0.5,
+                               drift_se=metrics.drift_standard_error(t, w, mask))
+    assert res["stationary"] is False and 2.0 < res["worst_z"] < 4.5, res
+    # a real drift of 3 RMS on top stands out by far more
+    res = metrics.stationarity(metrics.drift_profile(t, w + 3.0 * t[:, None], mask),
+                               metrics.rms_profile(w, mask, 1.0), 0.5,
+                               drift_se=metrics.drift_standard_error(t, w + 3.0 * t[:, None], mask))
+    assert res["worst_z"] > 6.0
 
 
 def test_stationarity_flags_a_drifting_series_only():
