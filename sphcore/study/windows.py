@@ -46,12 +46,14 @@ def split_windows(windows, length: float | None) -> list[tuple[float, float]]:
 
 
 def check_windows(windows, t) -> None:
-    """Refuse a window that is empty or reaches outside the run's samples [t[0], t[-1]]."""
+    """Refuse a window that is empty or reaches outside the run's samples [t[0], t[-1]] by more
+    than one sample interval (a run to 15 s samples last at 15 s less a rounding)."""
     lo, hi = float(t[0]), float(t[-1])
+    slack = float(t[-1] - t[-2]) if len(t) > 1 else 0.0
     for t0, t1 in windows:
         if not t1 > t0:
             raise ValueError(f"window {t0:g} {t1:g}: the end must come after the start")
-        if t0 < lo - 1e-9 or t1 > hi + 1e-6 * max(hi, 1.0):
+        if t0 < lo - slack or t1 > hi + slack:
             raise ValueError(f"window {t0:g} {t1:g} s: the run's samples span [{lo:g}, {hi:g}] s; "
                              "choose a window inside it")
 
