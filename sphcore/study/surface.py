@@ -29,7 +29,7 @@ import yaml
 
 from sphcore.io import open_result
 from sphcore.registry import PARTICLE_KIND
-from sphcore.study import metrics
+from sphcore.study import metrics, stationarity
 from sphcore.study.transom import FORCE_PROBE, SURFACE_PROBE, CasePlan
 
 OUTPUTS = ("mean_profile", "timeseries", "profiles", "force", "snapshot", "run")
@@ -125,9 +125,9 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) ->
     valid = np.isfinite(z[mask]).mean(axis=0) if mask.any() else np.zeros(len(xi))
     pd.DataFrame({"xi_m": xi, "xi_over_T": xi / T, "zeta_mean_m": zbar - still,
                   "z_fs_minus_z_t_m": zbar - plan.transom_z_m, "std_m": rms * T,
-                  "rms_over_T": rms, "drift_m": metrics.drift_profile(t, z, mask),
-                  "drift_se_m": metrics.drift_standard_error(t, z, mask),
-                  "detrended_rms_over_T": metrics.detrended_rms_profile(t, z, mask, T),
+                  "rms_over_T": rms, "drift_m": stationarity.drift_profile(t, z, mask),
+                  "drift_se_m": stationarity.drift_standard_error(t, z, mask),
+                  "detrended_rms_over_T": stationarity.detrended_rms_profile(t, z, mask, T),
                   "valid_fraction": valid}).to_csv(out["mean_profile"], index=False)
 
     nt, nx = z.shape

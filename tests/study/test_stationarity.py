@@ -1,0 +1,112 @@
+"""Stationarity of a window (sphcore.study.stationarity): drift, its standard error, the test."""
+import math
+
+import numpy as np
+import pytest
+
+from sphcore.study import metrics, stationarity
+
+
+def _series(drift_per_window, n=200, columns=3, seed=1):
+    """n samples over a window of 1 s: a sine of 20 periods (RMS 0.01/sqrt 2; its own drift is at
+    most 2.7/20 of that, test above) plus a linear drift of ``drift_per_window``, every column."""
+    t = np.linspace(0.0, 1.0, n)
+    z = 0.01 * np.sin(2 * np.pi * 20 * t)[:, None] + drift_per_window * (t - 0.5)[:, None]
+    return t, np.repeat(z, columns, axis=1) + 1e-4 * np.random.default_rng(seed).standard_normal((n, columns))
+
+
+def test_linear_drift_and_detrended_rms_by_hand():
+    t = np.linspace(0.0, 2.0, 201)
+    z = np.column_stack([0.3 + 0.05 * t, np.full_like(t, 0.3), 0.1 * t**0])
+    z[5, 1] = np.nan                                    # a missing sample is skipped
+    mask = t >= 0.0
+    drift = stationarity.drift_profile(t, z, mask)
+    assert drift == pytest.approx([0.1, 0.0, 0.0], abs=1e-12)   # 0.05 m/s over 2 s
+    # a pure ramp of 0.1 m over the window: RMS = 0.1 / sqrt(12) = 0.028868 (uniform in t),
+    # detrended RMS 0
+    assert metrics.rms_profile(z, mask, 1.0)[0] == pytest.approx(0.1 / math.sqrt(12), rel=2e-2)
+    assert stationarity.detrended_rms_profile(t, z, mask, 1.0) == pytest.approx([0, 0, 0], abs=1e-12)
+
+
+def test_drift_of_a_sine_over_whole_periods_by_hand():
+    # z = a sin(2 pi t / P) over N whole periods: cov(t, z) = -a P / (2 pi), var t = (N P)^2 / 12,
+    # drift = slope x N P = -6 a / (pi N): -0.4775 a at N = 4, i.e. 0.675 x its RMS a/sqrt(2)
+    a, period, n = 0.01, 0.25, 4
+    t = np.linspace(0.0, n * period, 40001)
+    z = a * np.sin(2 * np.pi * t / period)[:, None]
+    drift = stationarity.drift_profile(t, z, np.ones(len(t), bool))[0]
+    assert drift == pytest.approx(-6 * a / (math.pi * n), rel=1e-3)
+
+
+def test_drift_standard_error_by_hand():
+    # white residuals about a line: r1 clipped to 0, so SE(b) = sqrt(s^2 / S_tt); samples +-e
+    # alternate (lag-1 autocorrelation -1 -> 0), s^2 = n e^2 / (n - 2), S_tt = sum (t - tm)^2
+    n, e = 11, 0.01
+    t = np.linspace(0.0, 1.0, n)
+    z = (0.2 + 0.03 * t + e * (-1.0) ** np.arange(n))[:, None]
+    stt = np.sum((t - t.mean()) ** 2)
+    # the fitted line absorbs a little of the alternation: compute the residuals as the test does
+    b = np.sum((t - t.mean()) * (z[:, 0] - z[:, 0].mean())) / stt
+    res = z[:, 0] - z[:, 0].mean() - b * (t - t.mean())
+    expected = math.sqrt(np.sum(res**2) / (n - 2) / stt) * 1.0
+    assert stationarity.drift_standard_error(t, z, np.ones(n, bool))[0] == pytest.approx(expected, rel=1e-12)
+    # AR(1) residuals: the variance inflation (1 + r1) / (1 - r1), with r1 the residuals' own
+    rng = np.random.default_rng(3)
+    w = np.zeros(400)
+    for i in range(1, 400):
+        w[i] = 0.8 * w[i - 1] + rng.standard_normal()
+    t = np.linspace(0.0, 4.0, 400)
+    zc = w[:, None]
+    b = np.sum((t - t.mean()) * (w - w.mean())) / np.sum((t - t.mean()) ** 2)
+    r = w - w.mean() - b * (t - t.mean())
+    r1 = np.sum(r[1:] * r[:-1]) / np.sum(r**2)
+    white = math.sqrt(np.sum(r**2) / 398 / np.sum((t - t.mean()) ** 2)) * 4.0
+    se = stationarity.drift_standard_error(t, zc, np.ones(400, bool))[0]
+    assert 0.6 < r1 < 0.9 and se == pytest.approx(white * math.sqrt((1 + r1) / (1 - r1)), rel=1e-12)
+    # a perfect line: zero error; two samples: NaN
+    assert stationarity.drift_standard_error(t, (0.1 * t)[:, None], np.ones(400, bool))[0] == pytest.approx(0.0, abs=1e-15)
+    assert np.isnan(stationarity.drift_standard_error(t[:2], zc[:2], np.ones(2, bool))[0])
+
+
+def test_drift_of_ar1_noise_is_a_few_standard_errors():
+    # 200 columns of AR(1) noise (r1 = 0.8, the gauge's ~0.85): the issue's RMS/2 test fails
+    # some column in most windows of 200 samples, yet no drift exceeds ~4 standard errors
+    rng = np.random.default_rng(7)
+    n, cols = 200, 200
+    w = np.zeros((n, cols))
+    for i in range(1, n):
+        w[i] = 0.8 * w[i - 1] + 0.6 * rng.standard_normal(cols)
+    t = np.linspace(0.0, 1.0, n)
+    mask = np.ones(n, bool)
+    drift = stationarity.drift_profile(t, w, mask)
+    res = stationarity.stationarity(drift, metrics.rms_profile(w, mask, 1.0), 0.5,
+                               drift_se=stationarity.drift_standard_error(t, w, mask))
+    assert res["stationary"] is False and 2.0 < res["worst_z"] < 4.5, res
+    # a real drift of 3 RMS on top stands out by far more
+    res = stationarity.stationarity(stationarity.drift_profile(t, w + 3.0 * t[:, None], mask),
+                               metrics.rms_profile(w, mask, 1.0), 0.5,
+                               drift_se=stationarity.drift_standard_error(t, w + 3.0 * t[:, None], mask))
+    assert res["worst_z"] > 6.0
+
+
+def test_stationarity_flags_a_drifting_series_only():
+    analysis_ratio = 0.5
+    t, still = _series(0.0)
+    t, drifting = _series(0.02)        # drift 0.02 m against RMS ~0.0087: ratio 2.3
+    mask = np.ones(len(t), bool)
+    for z, expected in ((still, True), (drifting, False)):
+        rms = metrics.rms_profile(z, mask, 1.0)
+        res = stationarity.stationarity(stationarity.drift_profile(t, z, mask), rms, analysis_ratio)
+        assert res["stationary"] is expected and res["tested"] == 3, res
+    res = stationarity.stationarity(stationarity.drift_profile(t, drifting, mask),
+                               metrics.rms_profile(drifting, mask, 1.0), analysis_ratio)
+    assert res["failing"] == 3 and res["worst_ratio"] > 2.0
+    # removing the trend gives back the sine's RMS 0.01/sqrt(2)
+    assert stationarity.detrended_rms_profile(t, drifting, mask, 1.0) == pytest.approx(
+        0.01 / math.sqrt(2), rel=0.03)
+    # a column read on too few samples is not tested
+    few = stationarity.stationarity([0.1, 0.0], [0.01, 0.01], 0.5, valid=[0.2, 1.0], min_valid=0.9)
+    assert few["stationary"] is True and few["tested"] == 1
+    # columns below factor x floor (gauge noise) are not tested
+    none = stationarity.stationarity([0.1], [0.001], 0.5, floor=0.001, factor=2.0)
+    assert none["stationary"] is None and none["tested"] == 0
