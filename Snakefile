@@ -18,7 +18,7 @@ min_version("9.19")
 configfile: "config/config.yaml"
 
 
-from sphcore.study import ladder, transom, warm
+from sphcore.study import cost, ladder, transom, warm
 from sphcore.study.config import ConfigError, check_config, load_schema
 
 try:

@@ -383,21 +383,6 @@ def read_plan(path) -> CasePlan:
     return CasePlan(**d)
 
 
-# ---------------------------------------------------------------------------- cost estimate
-# The size and cost estimates live in sphcore.study.cost; they stay reachable from here
-# (transom.particle_counts, transom.runtime_minutes, ...) without an import cycle.
-_COST = ("particle_counts", "estimated_steps", "estimate", "plan_table", "setup_table",
-         "runtime_minutes", "start_priority", "main")
-
-
-def __getattr__(name):
-    if name in _COST:
-        from sphcore.study import cost
-
-        return getattr(cost, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 if __name__ == "__main__":
     from sphcore.study.cost import main
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from sphcore.study import transom
+from sphcore.study import cost, transom
 
 ROOT = Path(__file__).resolve().parents[2]
 G = 9.81
@@ -122,7 +122,7 @@ def test_case_file_is_a_valid_sphcore_case(quick, tmp_path):
     wake = next(p for p in case.probes if p.kind == "surface")
     assert wake.frame == body.name and wake.z[0] < plan.transom_z_m < plan.still_water_z_m < wake.z[1]
     assert repr(transom.read_plan(tmp_path / "c.plan.json")) == repr(plan)  # NaN != NaN
-    counts = transom.particle_counts(plan, spec)
+    counts = cost.particle_counts(plan, spec)
     assert counts["fluid"] > 0 and counts["body"] > 0
 
 
@@ -440,7 +440,7 @@ def test_the_largest_cases_start_first(quick):
     """The simulate rule's priority (cost.start_priority) orders the quick study's runs by their
     estimated particle-steps: FrT3.50, half the study, starts first instead of last."""
     specs = transom.study_cases(quick)
-    rank = {name: transom.start_priority(spec) for name, spec in specs.items()}
+    rank = {name: cost.start_priority(spec) for name, spec in specs.items()}
     assert max(rank, key=rank.get) == "FrT3.50"
     assert rank["FrT3.50"] > 2 * rank["FrT3.00"] > 2 * rank["FrT1.50"] >= 2
     assert min(rank.values()) >= 1

@@ -6,7 +6,7 @@
 # A flume case with a precursor (config flume.precursor_draft_over_dx) is written warm from the
 # precursor's run (sphcore.study.warm): its inputs are that run and its plan.
 rule make_case:
-    priority: lambda wc: transom.start_priority(ALL_CASES[wc.case])
+    priority: lambda wc: cost.start_priority(ALL_CASES[wc.case])
     input:
         unpack(lambda wc: warm.precursor_inputs(R, ALL_CASES[wc.case])),
     output:

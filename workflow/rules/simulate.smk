@@ -25,10 +25,10 @@ rule simulate:
     benchmark:
         f"{R}/benchmarks/simulate/{{case}}.tsv"
     threads: config["simulate"]["threads"]
-    priority: lambda wc: transom.start_priority(ALL_CASES[wc.case])
+    priority: lambda wc: cost.start_priority(ALL_CASES[wc.case])
     resources:
         mem_mb=config["simulate"]["mem_mb"],
-        runtime=lambda wc, threads: transom.runtime_minutes(
+        runtime=lambda wc, threads: cost.runtime_minutes(
             ALL_CASES[wc.case], config["simulate"]["planning_rate"], threads,
             config["simulate"]["runtime_safety_factor"], config["simulate"]["min_runtime_min"])
         + SIGTERM_LEAD_MIN,
