@@ -242,11 +242,13 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     peak, where = max_rms(xi, rms)
     detrended, where_d = max_rms(xi, profile["detrended_rms_over_T"].to_numpy(float))
     factor = analysis["noise_floor_factor"]
-    stat = stationarity.stationarity(profile["drift_m"], profile["std_m"], analysis["max_drift_over_rms"],
-                        floor_m if math.isfinite(floor_m) else 0.0, factor,
-                        profile["valid_fraction"], analysis["stationarity_min_valid"],
-                        # a table extracted before the column existed has no standard errors
-                        profile["drift_se_m"] if "drift_se_m" in profile else None)
+    # a table extracted before the drift_se_m column existed has no standard errors
+    drift_se = profile["drift_se_m"] if "drift_se_m" in profile else None
+    stat = stationarity.stationarity(profile["drift_m"], profile["std_m"],
+                                     analysis["max_drift_over_rms"],
+                                     floor_m if math.isfinite(floor_m) else 0.0, factor,
+                                     profile["valid_fraction"], analysis["stationarity_min_valid"],
+                                     drift_se)
     below = below_noise_floor(peak * T, floor_m, factor)
     crest = first_crest(xi, zeta, hyst, smoothing)
     lam, method = wavelength(xi, zeta, hyst, smoothing)

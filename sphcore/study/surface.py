@@ -114,9 +114,11 @@ def pick_snapshot(times: dict, start: float, end: float) -> str:
     return max(pool, key=lambda n: times[n])
 
 
-def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4) -> None:
-    """Write the tables of one case; ``out`` maps each name of OUTPUTS to a path."""
-    res = read_result(run_path)
+def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4,
+                 result: dict | None = None) -> None:
+    """Write the tables of one case; ``out`` maps each name of OUTPUTS to a path. ``result`` is
+    ``read_result(run_path)`` where the caller has it already (one run, many windows)."""
+    res = read_result(run_path) if result is None else result
     t, xi, z = res["t"], res["xi"], res["z"]
     T, still = plan.draft_m, plan.still_water_z_m
     mask = metrics.window_mask(t, plan.window_start_s, plan.end_s)

@@ -59,14 +59,17 @@ def check_windows(windows, t) -> None:
 
 
 def window_rows(run_path, plan, analysis: dict, windows, floor_m: float = math.nan,
-                n_boot: int = 0, seed: int = 0, level: float = 0.95) -> pd.DataFrame:
-    """The metrics row of ``run_path`` (plan a transom.CasePlan) over each window, in order."""
+                n_boot: int = 0, seed: int = 0, level: float = 0.95,
+                result: dict | None = None) -> pd.DataFrame:
+    """The metrics row of ``run_path`` (plan a transom.CasePlan) over each window, in order;
+    ``result`` is its ``surface.read_result`` if the caller has read it (the file is read once)."""
     rows = []
+    result = surface.read_result(run_path) if result is None else result
     with tempfile.TemporaryDirectory() as tmp:
         paths = {k: Path(tmp) / (f"{k}.json" if k == "run" else f"{k}.csv") for k in surface.OUTPUTS}
         for t0, t1 in windows:
             p = dataclasses.replace(plan, window_start_s=float(t0), end_s=float(t1))
-            surface.extract_case(run_path, p, paths, 1)
+            surface.extract_case(run_path, p, paths, 1, result)
             row = metrics.case_metrics(p, pd.read_csv(paths["mean_profile"]),
                                        pd.read_csv(paths["force"]),
                                        json.loads(paths["run"].read_text()), analysis, floor_m)
@@ -107,13 +110,14 @@ def main(argv=None) -> int:
         config = load_config(a.config)
         plan = read_plan(a.plan)
         windows = split_windows(a.window, a.split)
-        check_windows(windows, surface.read_result(a.run)["t"])
+        result = surface.read_result(a.run)
+        check_windows(windows, result["t"])
     except (ValueError, KeyError, OSError, ResultError, ConfigError) as err:
         print(f"python -m sphcore.study.windows: {' '.join(str(err).split())}", file=sys.stderr)
         return 2
     unc = config["uncertainty"]
     table = window_rows(a.run, plan, config["analysis"], windows, a.floor_m, a.boot, unc["seed"],
-                        unc["level"])
+                        unc["level"], result)
     for _, row in table.iterrows():
         print(_line(row), flush=True)
     if a.output:
