@@ -39,6 +39,7 @@ from sphcore.registry import PARTICLE_KIND
 from sphcore.study.transom import SURFACE_PROBE
 
 FLUID = PARTICLE_KIND.code("fluid")
+MAX_RAISE_OVER_DX = 2.0  # match_depth refuses a larger raise: the precursor is another flow
 
 
 def _snapshots(f, t0: float, t1: float):
@@ -121,6 +122,70 @@ def mean_surface(path, probe: str, t0: float, t1: float) -> tuple[np.ndarray, np
     return x[0][wet], np.nanmean(z[:, wet], axis=0)
 
 
+def mean_depth(path, t0: float, t1: float, x0: float, x1: float) -> float:
+    """The precursor's mean fluid depth over x0 <= x < x1 in the snapshots of [t0, t1] [m]: its
+    fluid particles there times a particle's area dx^2 (its mass over rho0), over x1 - x0."""
+    with open_result(path) as f:
+        dx = float(yaml.safe_load(f["meta"].attrs["case_yaml"])["dx"])
+        counts = [np.count_nonzero((g["kind"][:] == FLUID) & (g["x"][:] >= x0) & (g["x"][:] < x1))
+                  for g in _snapshots(f, t0, t1)]
+    if not counts:
+        raise ValueError(f"{path}: no snapshot in [{t0:g}, {t1:g}] s; widen the window")
+    return float(np.mean(counts)) * dx * dx / (x1 - x0)
+
+
+def case_depth(doc: dict, x0: float, x1: float) -> float:
+    """The fluid depth a case (a dict as read from its YAML) starts with over x0 <= x < x1 [m]."""
+    from sphcore.case import parse_case
+    from sphcore.geometry import build_particles
+
+    case = parse_case(yaml.safe_dump(doc, sort_keys=False, width=1 << 16))
+    p = build_particles(case)
+    n = np.count_nonzero((p.kind == FLUID) & (p.x >= x0) & (p.x < x1))
+    return n * case.dx * case.dx / (x1 - x0)
+
+
+def match_depth(doc: dict, surface_box: int, x_range, depth: float, tries: int = 3) -> tuple[dict, float]:
+    """The warm case with box `surface_box`'s profile raised uniformly so that the case starts
+    with `depth` [m] of fluid over `x_range`; returns it and the raise [m].
+
+    The gauge reads a surface a fraction of dx above where a lattice filled to it puts its
+    particles (0.18 dx in a uniform stream: docs/verification.md), so a case filled to the gauge's
+    mean surface holds more water than the flow it starts from, and the excess drains through the
+    outflow as a transient of its own. The lattice quantises the fill; a few passes meet the depth
+    within a small fraction of dx."""
+    x0, x1 = x_range
+    dx = float(doc["dx"])
+    raised = 0.0
+    for _ in range(tries):
+        miss = depth - case_depth(doc, x0, x1)
+        if abs(miss) < 0.02 * dx:
+            break
+        if abs(raised + miss) > MAX_RAISE_OVER_DX * dx:
+            raise ValueError(f"the precursor's mean depth over x = [{x0:g}, {x1:g}] m differs from "
+                             f"the warm case's by {(raised + miss) / dx:+.2f} dx (more than "
+                             f"{MAX_RAISE_OVER_DX:g} dx): check that the precursor is a run of this flow")
+        raised += miss
+        boxes = [dict(b) for b in doc["fluid"]]
+        prof = boxes[surface_box]["profile"]
+        boxes[surface_box]["profile"] = {**prof, "elevation": _floats(np.asarray(prof["elevation"]) + miss)}
+        doc = {**doc, "fluid": boxes}
+    return doc, raised
+
+
+def hold_precursor_depth(doc: dict, precursor, surface_box: int, t0: float, t1: float,
+                         precursor_level: float) -> tuple[dict, float]:
+    """The warm case `doc` (warm_case's) raised by match_depth so that behind the body it starts
+    with the precursor's mean depth over [t0, t1] about its own level (the elevations kept, as
+    warm_case keeps them), over the x range both surface boxes cover; returns it and the raise."""
+    with open_result(precursor) as f:
+        pre = yaml.safe_load(f["meta"].attrs["case_yaml"])
+    ours, theirs = doc["fluid"][surface_box]["box"], pre["fluid"][surface_box]["box"]
+    x_range = (max(ours[0][0], theirs[0][0]), min(ours[1][0], theirs[1][0]))
+    depth = float(ours[1][1]) + mean_depth(precursor, t0, t1, *x_range) - precursor_level
+    return match_depth(doc, surface_box, x_range, depth)
+
+
 def extended_surface(surface: tuple, flow: dict, overlap: float) -> tuple[np.ndarray, np.ndarray]:
     """The gauge's mean surface continued beyond its last column by the flow's column tops,
     shifted to meet the gauge: by their mean difference over the gauge's last `overlap` metres
@@ -132,7 +197,8 @@ def extended_surface(surface: tuple, flow: dict, overlap: float) -> tuple[np.nda
     if not np.isfinite(gap).any():
         return x, z
     offset = np.nanmean(gap)
-    beyond = (flow["x"] > x[-1]) & np.isfinite(flow["top"])
+    # beyond the last column by more than the 1e-6 m to which a case's profile is written
+    beyond = (flow["x"] > x[-1] + 1e-6) & np.isfinite(flow["top"])
     return np.concatenate([x, flow["x"][beyond]]), np.concatenate([z, flow["top"][beyond] + offset])
 
 
@@ -219,7 +285,8 @@ def write_warm_case(spec: dict, case_path, plan_path, precursor_run, precursor_p
     surface = extended_surface(mean_surface(precursor_run, SURFACE_PROBE, pre.window_start_s, pre.end_s),
                                flow, 0.5 * plan.wavelength_m)
     box = len(case["fluid"]) - 1
-    doc = warm_case(case, flow, surface, box, pre.depth_m)
+    doc, _ = hold_precursor_depth(warm_case(case, flow, surface, box, pre.depth_m), precursor_run, box,
+                                  pre.window_start_s, pre.end_s, pre.depth_m)
     header = (f"# {plan.name}: generated by sphcore.study.transom from the study config and started "
               f"warm from {Path(precursor_run).name} (sphcore.study.warm); do not edit\n")
     Path(case_path).parent.mkdir(parents=True, exist_ok=True)
@@ -271,13 +338,17 @@ def main(argv=None) -> int:
         cell = a.cell or 2.0 * float(precursor["dx"])
         flow = mean_flow(a.precursor, t0, t1, cell, grid_box(case))
         surface = extended_surface(mean_surface(a.precursor, a.probe, t0, t1), flow, a.overlap)
+        level = float(precursor["fluid"][box]["box"][1][1])
+        out, raised = hold_precursor_depth(warm_case(case, flow, surface, box, level), a.precursor, box,
+                                           t0, t1, level)
     except (ValueError, KeyError, OSError, ResultError) as err:
         print(f"python -m sphcore.study.warm: {err}", file=sys.stderr)
         return 2
-    out = warm_case(case, flow, surface, box, float(precursor["fluid"][box]["box"][1][1]))
     _write_atomic(a.output, yaml.safe_dump(out, sort_keys=False, default_flow_style=None, width=1 << 16))
     print(f"{a.output}: mean flow of {flow['snapshots']} snapshots in [{t0:g}, {t1:g}] s on "
-          f"{flow['u'].shape[1]} x {flow['u'].shape[0]} cells, surface from {surface[0].size} columns")
+          f"{flow['u'].shape[1]} x {flow['u'].shape[0]} cells, surface from {surface[0].size} columns, "
+          f"raised by {raised * 1e3:+.2f} mm ({raised / float(case['dx']):+.3f} dx) to hold the "
+          "precursor's mean depth")
     return 0
 
 

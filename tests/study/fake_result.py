@@ -5,7 +5,8 @@ A towed case's transom moves with its body; a flume's (body at rest) stays, its 
 the stream behind the step. Surface: z_s(t, xi) = still + zeta(xi) + a sin(omega t - k xi) with
 zeta the linear dry-transom wave -T cos(k xi) (k = 2 pi / wavelength) unless ``profile`` is
 given; force fx = drag; the fluid's mass m0 (1 - mass_loss t / t_end); in the snapshots the
-fluid moves at the stream's speed in a flume, rests in a towed tank.
+fluid fills the dx lattice behind the transom to still level and moves at the stream's speed in
+a flume, rests in a towed tank.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, p
     x_transom = xb1 - speed * d if towed else np.full_like(t, xb1)
     x_abs = x_transom[:, None] + xi[None, :]
     n_snap = int(end / case["time"]["snapshot_every"]) + 1
+    dx, stream_x1 = case["dx"], stream["box"][1][0]
     with h5py.File(path, "w") as f:
         m = f.create_group("meta").attrs
         m["case_yaml"] = case_text
@@ -68,13 +70,16 @@ def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, p
         for i in range(n_snap):
             ts = i * case["time"]["snapshot_every"]
             xt = float(np.interp(ts, t, x_transom))
-            xs = np.concatenate([np.linspace(xt, xt + xi[-1], 50), np.linspace(xt - 1, xt, 10)])
-            zs = np.concatenate([np.full(50, still), np.full(10, zb0)])
+            # the water behind the transom on the dx lattice up to still level, and 10 body particles
+            wx, wz = np.meshgrid(np.arange(xt + 0.5 * dx, stream_x1, dx), np.arange(0.5 * dx, still, dx))
+            n = wx.size
+            xs = np.concatenate([wx.ravel(), np.linspace(xt - 1, xt, 10)])
+            zs = np.concatenate([wz.ravel(), np.full(10, zb0)])
             s = f.create_group(f"snapshots/{i:05d}")
             s.attrs["t"] = ts
-            u = np.concatenate([np.full(50, 0.0 if towed else speed), np.zeros(10)])
-            for name, v in (("x", xs), ("z", zs), ("u", u), ("w", np.zeros(60)),
-                            ("rho", np.full(60, 1000.0)), ("p", np.zeros(60))):
+            u = np.concatenate([np.full(n, 0.0 if towed else speed), np.zeros(10)])
+            for name, v in (("x", xs), ("z", zs), ("u", u), ("w", np.zeros(n + 10)),
+                            ("rho", np.full(n + 10, 1000.0)), ("p", np.zeros(n + 10))):
                 s[name] = v
-            s["kind"] = np.concatenate([np.zeros(50), np.full(10, 2)]).astype(np.int8)
+            s["kind"] = np.concatenate([np.zeros(n), np.full(10, 2)]).astype(np.int8)
     return {"still": still, "draft": draft, "speed": speed, "wavelength": lam, "t": t, "xi": xi}

@@ -31,12 +31,14 @@ def write_precursor(path):
         for n, (t, shift) in enumerate(((0.5, 0.0), (1.0, 0.2), (2.0, 9.0))):
             s = f.create_group(f"snapshots/{n:05d}")
             s.attrs["t"] = t
-            # cell (0, 0) holds two particles, cell (1, 0) one; column 2 has none; a body particle
-            s["x"] = np.array([0.05, 0.08, 0.15, 0.05])
-            s["z"] = np.array([0.05, 0.02, 0.05, 0.15])
-            s["u"] = np.array([1.0, 2.0, 3.0, 99.0]) + shift
-            s["w"] = np.array([0.1, 0.3, 0.5, 99.0])
-            s["kind"] = np.array([0, 0, 0, 2], dtype=np.int8)
+            # cell (0, 0) holds two particles, cell (1, 0) one; column 2 has none; a body particle;
+            # behind the step the stream fills the lattice to 0.5 m (0.35 m in the last snapshot)
+            bx, bz = np.meshgrid(np.arange(0.55, 2.0, 0.1), np.arange(0.05, 0.5 if n < 2 else 0.4, 0.1))
+            s["x"] = np.concatenate([[0.05, 0.08, 0.15, 0.05], bx.ravel()])
+            s["z"] = np.concatenate([[0.05, 0.02, 0.05, 0.15], bz.ravel()])
+            s["u"] = np.concatenate([[1.0, 2.0, 3.0, 99.0], np.ones(bx.size)]) + shift
+            s["w"] = np.concatenate([[0.1, 0.3, 0.5, 99.0], np.zeros(bx.size)])
+            s["kind"] = np.concatenate([[0, 0, 0, 2], np.zeros(bx.size)]).astype(np.int8)
         g = f.create_group("probes/wake")
         t = np.arange(0.0, 2.01, 0.5)
         g["t"] = t
@@ -71,6 +73,10 @@ def test_extended_surface_meets_the_gauge():
     x, z = warm.extended_surface((np.array([0.6, 0.7, 0.8]), np.array([0.45, 0.50, 0.46])), flow, 0.15)
     # tops at the gauge's last two columns (x 0.7, 0.8): 0.435 and 0.45; offset 0.0375
     assert x == pytest.approx([0.6, 0.7, 0.8, 0.85]) and z == pytest.approx([0.45, 0.50, 0.46, 0.4675])
+    # a cell centre at the last column but for round-off (0.1 + 3 x 0.2) does not repeat it
+    flow = {"x": 0.1 + 0.2 * np.arange(5), "top": np.full(5, 0.45)}
+    x, _ = warm.extended_surface((np.array([0.5, 0.7]), np.array([0.45, 0.50])), flow, 0.15)
+    assert x == pytest.approx([0.5, 0.7, 0.9])
 
 
 def test_warm_case_is_a_valid_case_with_the_mean_flow():
@@ -91,6 +97,44 @@ def test_warm_case_is_a_valid_case_with_the_mean_flow():
     assert case["fluid"][1]["velocity"] == [1.0, 0.0]   # the input is left as it was
 
 
+FINE = """
+name: slope
+dx: 0.02
+time: {end: 1.0, snapshot_every: 0.5, probe_every: 0.1}
+fluid:
+  - box: [[0.0, 0.0], [1.5, 0.5]]
+walls:
+  - block: {box: [[-0.1, -0.1], [1.6, 0.0]]}
+"""
+
+
+def test_mean_depth_counts_the_fluid_behind_the_step(tmp_path):
+    write_precursor(tmp_path / "p.h5")
+    # 15 columns of 5 particles of 0.1 m x 0.1 m over 1.5 m in both snapshots of the window
+    assert warm.mean_depth(tmp_path / "p.h5", 0.4, 1.1, 0.5, 2.0) == pytest.approx(0.5)
+    assert warm.mean_depth(tmp_path / "p.h5", 0.4, 2.1, 0.5, 2.0) == pytest.approx((0.5 + 0.5 + 0.4) / 3)
+    with pytest.raises(ValueError, match="no snapshot"):
+        warm.mean_depth(tmp_path / "p.h5", 5.0, 6.0, 0.5, 2.0)
+
+
+def test_match_depth_raises_the_profile_to_the_depth_asked():
+    doc = yaml.safe_load(FINE)
+    x = np.linspace(0.0, 1.5, 151)
+    elevation = np.round(0.03 * np.sin(2 * np.pi * x / 0.53) + 0.011, 6)
+    doc["fluid"][0]["profile"] = {"x": x.tolist(), "elevation": elevation.tolist()}
+    start = warm.case_depth(doc, 0.0, 1.5)
+    assert start == pytest.approx(0.511, abs=0.01)   # the lattice under a wavy surface about 0.511 m
+    target = start - 0.3 * 0.02
+    out, raised = warm.match_depth(doc, 0, (0.0, 1.5), target)
+    # the fill is a staircase in the raise: on these 75 columns its steps are up to 0.04 dx
+    assert abs(warm.case_depth(out, 0.0, 1.5) - target) < 0.05 * 0.02
+    assert raised == pytest.approx(-0.3 * 0.02, abs=0.1 * 0.02)
+    assert out["fluid"][0]["profile"]["elevation"] == pytest.approx(elevation + raised, abs=1e-6)
+    assert doc["fluid"][0]["profile"]["elevation"] == elevation.tolist()   # the input is left as it was
+    with pytest.raises(ValueError, match=r"differs from the warm case's by -3.0\d dx"):
+        warm.match_depth(doc, 0, (0.0, 1.5), start - 3.0 * 0.02)
+
+
 def test_cli_refuses_a_window_without_snapshots(tmp_path, capsys):
     write_precursor(tmp_path / "p.h5")
     (tmp_path / "case.yaml").write_text(CASE)
@@ -102,6 +146,7 @@ def test_cli_refuses_a_window_without_snapshots(tmp_path, capsys):
                       "--window", "0", "1"]) == 2
     assert "no such result file" in capsys.readouterr().err
     assert warm.main([str(tmp_path / "p.h5"), str(tmp_path / "case.yaml"), str(out), "--window", "0.4", "1.1"]) == 0
+    assert "to hold the precursor's mean depth" in capsys.readouterr().out
     warmed = parse_case(out.read_text())   # cells of 2 precursor dx by default
     assert warmed.fluid[1].profile is not None
     assert warmed.fluid[1].velocity_field.x[:2] == pytest.approx((0.1, 0.3))
