@@ -14,7 +14,9 @@ transient of the difference. This is the restart from a converged coarse solutio
 * :func:`mean_surface` is the precursor gauge's mean height per column over the same window,
   :func:`extended_surface` continues it beyond the gauge by the mean column tops;
 * :func:`warm_case` writes both into a case: the free-surface box gets a `profile` (the mean
-  surface over its still-water top) and every fluid box the `velocity_field` (sphcore.case).
+  surface over its still-water top) and every fluid box the `velocity_field` (sphcore.case);
+* :func:`hold_precursor_depth` raises that profile as a whole until the case holds the
+  precursor's mean depth behind the body (the gauge reads a level above its particles').
 
 ``python -m sphcore.study.warm PRECURSOR.h5 CASE.yaml OUT.yaml --window T0 T1`` does the three.
 
