@@ -12,19 +12,20 @@ def _hms(seconds):
 
 
 class Progress:
-    """Reports simulated time, dt, steps/s and ETA for one run."""
+    """Reports simulated time, dt, steps/s and ETA for one run; the rate and the ETA count from
+    where this process began (t0, step0: a resumed run's checkpoint)."""
 
-    def __init__(self, name, t_end, particles, stream=None, interactive=None):
+    def __init__(self, name, t_end, particles, stream=None, interactive=None, t0=0.0, step0=0):
         self.stream = sys.stderr if stream is None else stream
         self.interactive = self.stream.isatty() if interactive is None else interactive
         self.name, self.t_end, self.particles = name, t_end, particles
         self.start = self.last = time.perf_counter()
-        self.steps0 = 0
+        self.t0, self.step0 = t0, step0
 
     def line(self, t, dt, step):
         elapsed = time.perf_counter() - self.start
-        rate = step / elapsed if elapsed > 0 else 0.0
-        eta = elapsed * (self.t_end - t) / t if t > 0 else 0.0
+        rate = (step - self.step0) / elapsed if elapsed > 0 else 0.0
+        eta = elapsed * (self.t_end - t) / (t - self.t0) if t > self.t0 else 0.0
         return (f"{self.name}: t = {t:.4f}/{self.t_end:g} s  dt = {dt:.3e} s  step {step}  "
                 f"{rate:.0f} steps/s  ETA {_hms(eta)}")
 

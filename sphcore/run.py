@@ -101,7 +101,8 @@ def _run(case, out_path, signals, threads, progress, stream, resume, checkpoint_
         stream.write(f"{case.name}: resuming from {data['path'].name} (t = {sim.t:.6g} s, "
                      f"step {sim.step})\n")
     work.drop_snapshots_from(snapshots.k)
-    bar = Progress(case.name, case.time.end, sim.n, stream=stream, interactive=progress)
+    bar = Progress(case.name, case.time.end, sim.n, stream=stream, interactive=progress,
+                   t0=sim.t, step0=sim.step)
     checkpointer = Checkpointer(work.checkpoints, recorder, schedule, every_min, every_steps,
                                 stream)
     step0, k0, t0 = sim.step, timers.ticks(), time.perf_counter()
