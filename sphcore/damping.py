@@ -7,7 +7,11 @@ velocity u_t takes
     u <- u_t + (u - u_t) max(0, 1 - dt beta f^2),   f = clamp((x - x0) / (x1 - x0), 0, 1),
 
 per velocity component: no damping at x0, the full rate from x1 on (the zone reaches to the end
-of the domain). The quadratic ramp lets a wave enter without reflecting at a step in damping; a
+of the domain). A zone with `components: vertical` relaxes w only: a long wave, whose velocity is
+horizontal (u' = eta sqrt(g / H)), then crosses the zone to an outflow that radiates it
+(sphcore.openbc), where relaxing u too holds it back (u pinned to the stream's over the zone),
+while the orbital motion of a shorter wave, whose w is as large as its u in deep water, is still
+absorbed. The quadratic ramp lets a wave enter without reflecting at a step in damping; a
 ramp of a wavelength or more absorbs best (Altomare et al.). Zones overlap by applying each in
 turn, in the case's order. The density and position are left alone. Parallel over particles,
 each written by one thread: bitwise reproducible.
@@ -16,16 +20,20 @@ each written by one thread: bitwise reproducible.
 import numpy as np
 from numba import njit, prange
 
+from .registry import DAMPING_COMPONENTS
 from .state import FLUID, KIND, U, W, X
 
-# columns of the zone table: ramp start and full-damping x, rate beta, target velocity
-D_X0, D_X1, D_BETA, D_U, D_W = range(5)
-N_D_COLS = 5
+# columns of the zone table: ramp start and full-damping x, rate beta, target velocity, whether u
+# relaxes too (1.0) or w only (0.0)
+D_X0, D_X1, D_BETA, D_U, D_W, D_DAMP_U = range(6)
+N_D_COLS = 6
 
 
 def damping_table(case) -> np.ndarray:
     """(zones, N_D_COLS) float64 table of the case's damping zones (0 rows: none)."""
-    rows = [(d.x[0], d.x[1], d.beta, d.velocity[0], d.velocity[1]) for d in case.damping_zones]
+    both = DAMPING_COMPONENTS.code("both")
+    rows = [(d.x[0], d.x[1], d.beta, d.velocity[0], d.velocity[1],
+             float(DAMPING_COMPONENTS.code(d.components) == both)) for d in case.damping_zones]
     return np.array(rows, dtype=np.float64).reshape(len(rows), N_D_COLS)
 
 
@@ -48,5 +56,6 @@ def damp_velocities(F, I, table, dt):
         for k in range(table.shape[0]):
             r = damping_factor(F[X, i], table[k, D_X0], table[k, D_X1], table[k, D_BETA], dt)
             if r < 1.0:
-                F[U, i] = table[k, D_U] + (F[U, i] - table[k, D_U]) * r
+                if table[k, D_DAMP_U] > 0.0:
+                    F[U, i] = table[k, D_U] + (F[U, i] - table[k, D_U]) * r
                 F[W, i] = table[k, D_W] + (F[W, i] - table[k, D_W]) * r

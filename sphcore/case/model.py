@@ -10,8 +10,8 @@ import hashlib
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR,
-                        KERNEL, SCHEME, SHIFTING, VISCOSITY)
+from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DAMPING_COMPONENTS, DENSITY_DIFFUSION,
+                        DENSITY_FILTER, INTEGRATOR, KERNEL, SCHEME, SHIFTING, VISCOSITY)
 from .fluid import FluidBox, SurfaceProfile, SurfaceWave, VelocityField  # noqa: F401
 from .shapes import Body, BowRake, Box, Motion, Point, rotate_about  # noqa: F401
 
@@ -249,12 +249,13 @@ class DampingZone:
     """A velocity damping zone (Altomare et al. 2017, Coastal Eng. 127:37; sphcore.damping): after
     each step a fluid particle at x relaxes to `velocity`, u <- u_t + (u - u_t) max(0, 1 - dt beta
     f^2), f = (x - x[0]) / (x[1] - x[0]) clamped to [0, 1]: nothing at x[0], full from x[1] on
-    (x[1] < x[0] for a zone that faces -x)."""
+    (x[1] < x[0] for a zone that faces -x); `components` both or vertical (w only)."""
 
     name: str
     x: Point
     beta: float = 10.0
     velocity: Point = (0.0, 0.0)
+    components: str = DAMPING_COMPONENTS.default
 
 
 @dataclass(frozen=True)

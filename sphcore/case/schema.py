@@ -20,8 +20,9 @@ import dataclasses
 import json
 
 from .. import initial
-from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DENSITY_DIFFUSION, DENSITY_FILTER, INTEGRATOR,
-                        KERNEL, OPEN_BOUNDARY_KIND, PROBE_KIND, SCHEME, SHIFTING, VISCOSITY)
+from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DAMPING_COMPONENTS, DENSITY_DIFFUSION,
+                        DENSITY_FILTER, INTEGRATOR, KERNEL, OPEN_BOUNDARY_KIND, PROBE_KIND, SCHEME,
+                        SHIFTING, VISCOSITY)
 from . import model as M
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
@@ -184,7 +185,9 @@ def _damping_zone_item() -> dict:
              "beta": positive("the damping rate beta [1/s] of u <- u_t + (u - u_t)(1 - dt beta f^2) "
                               "(Altomare et al. 2017)"),
              "velocity": {**POINT, "description": "the velocity [u, w] the fluid relaxes to [m/s] "
-                                                  "(a stream's; default at rest)"}}
+                                                  "(a stream's; default at rest)"},
+             "components": choice(DAMPING_COMPONENTS, "damped velocity components",
+                                  DAMPING_COMPONENTS.default)}
     return mapping(props, required=("name", "x"), cls=M.DampingZone)
 
 

@@ -1,6 +1,6 @@
 """Damping zones (sphcore.damping): the relaxation of each fluid particle's velocity towards the
-zone's target, u <- u_t + (u - u_t) max(0, 1 - dt beta f^2), checked value by value, and the
-case's refusals."""
+zone's target, u <- u_t + (u - u_t) max(0, 1 - dt beta f^2), checked value by value (both
+components, or w only), and the case's refusals."""
 
 import numpy as np
 import pytest
@@ -41,7 +41,7 @@ def test_factor_ramps_quadratically_and_saturates():
 
 
 def test_fluid_relaxes_to_the_target_and_nothing_else_moves():
-    table = np.array([[1.0, 1.5, 10.0, 0.5, 0.0]])
+    table = np.array([[1.0, 1.5, 10.0, 0.5, 0.0, 1.0]])
     x = np.array([0.5, 1.25, 1.25, 2.0])
     kind = np.array([S.FLUID, S.FLUID, S.WALL, S.FLUID], dtype=np.int32)
     F, I = _state(x, kind, np.full(4, 2.0), np.full(4, 0.3))
@@ -55,8 +55,26 @@ def test_fluid_relaxes_to_the_target_and_nothing_else_moves():
     np.testing.assert_array_equal(F[S.X], x)
 
 
+def test_a_vertical_zone_relaxes_w_and_leaves_u():
+    table = D.damping_table(parse_case(TANK.replace("velocity: [0.5, 0.0]}",
+                                                    "velocity: [0.5, 0.0], components: vertical}")))
+    np.testing.assert_array_equal(table, [[1.0, 1.5, 10.0, 0.5, 0.0, 0.0]])
+    x = np.array([0.5, 1.25, 2.0])
+    F, I = _state(x, np.full(3, S.FLUID, dtype=np.int32), np.full(3, 2.0), np.full(3, 0.3))
+    dt = 1e-2
+    D.damp_velocities(F, I, table, dt)
+    np.testing.assert_array_equal(F[S.U], 2.0)
+    np.testing.assert_allclose(F[S.W], 0.3 * np.array([1.0, 1.0 - dt * 2.5, 1.0 - dt * 10.0]),
+                               rtol=0, atol=1e-15)
+
+
+def test_an_unknown_component_choice_is_refused(refused):
+    refused(TANK.replace("velocity: [0.5, 0.0]}", "velocity: [0.5, 0.0], components: horizontal}"),
+            "damping_zones[0] (aft).components", "")
+
+
 def test_a_stream_at_the_target_velocity_is_left_as_it_is():
-    table = np.array([[0.0, 1.0, 10.0, 1.0, 0.0]])
+    table = np.array([[0.0, 1.0, 10.0, 1.0, 0.0, 1.0]])
     F, I = _state(np.linspace(0.0, 2.0, 9), np.full(9, S.FLUID, dtype=np.int32), np.ones(9), np.zeros(9))
     D.damp_velocities(F, I, table, 1e-3)
     np.testing.assert_array_equal(F[S.U], 1.0)
@@ -70,7 +88,7 @@ def test_simulation_carries_the_table_and_applies_it_each_step():
         sim.advance(1.0, 5)
         sims[len(sim.damping)] = sim
     damped, free = sims[1], sims[0]
-    np.testing.assert_array_equal(damped.damping, [[1.0, 1.5, 10.0, 0.5, 0.0]])
+    np.testing.assert_array_equal(damped.damping, [[1.0, 1.5, 10.0, 0.5, 0.0, 1.0]])
     assert damped.t == free.t and np.array_equal(damped.I[S.PID], free.I[S.PID])
     fluid = damped.I[S.KIND] == S.FLUID
     x = damped.F[S.X]
