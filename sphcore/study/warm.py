@@ -16,7 +16,8 @@ transient of the difference. This is the restart from a converged coarse solutio
 * :func:`warm_case` writes both into a case: the free-surface box gets a `profile` (the mean
   surface over its still-water top) and every fluid box the `velocity_field` (sphcore.case);
 * :func:`hold_precursor_depth` raises that profile as a whole until the case holds the
-  precursor's mean depth behind the body (the gauge reads a level above its particles').
+  precursor's mean depth behind the body (the gauge reads a level above its particles'), or the
+  depth its trend over the window settles at (``--relax-time``).
 
 ``python -m sphcore.study.warm PRECURSOR.h5 CASE.yaml OUT.yaml --window T0 T1`` does the three.
 
@@ -124,16 +125,33 @@ def mean_surface(path, probe: str, t0: float, t1: float) -> tuple[np.ndarray, np
     return x[0][wet], np.nanmean(z[:, wet], axis=0)
 
 
-def mean_depth(path, t0: float, t1: float, x0: float, x1: float) -> float:
-    """The precursor's mean fluid depth over x0 <= x < x1 in the snapshots of [t0, t1] [m]: its
-    fluid particles there times a particle's area dx^2 (its mass over rho0), over x1 - x0."""
+def depth_series(path, t0: float, t1: float, x0: float, x1: float) -> tuple[np.ndarray, np.ndarray]:
+    """(times, depths) of the precursor's snapshots in [t0, t1]: the fluid depth over x0 <= x < x1
+    [m], its fluid particles there times a particle's area dx^2 (its mass over rho0), over x1 - x0."""
     with open_result(path) as f:
         dx = float(yaml.safe_load(f["meta"].attrs["case_yaml"])["dx"])
-        counts = [np.count_nonzero((g["kind"][:] == FLUID) & (g["x"][:] >= x0) & (g["x"][:] < x1))
-                  for g in _snapshots(f, t0, t1)]
-    if not counts:
+        snaps = list(_snapshots(f, t0, t1))
+        t = np.array([float(g.attrs["t"]) for g in snaps])
+        counts = np.array([np.count_nonzero((g["kind"][:] == FLUID) & (g["x"][:] >= x0) & (g["x"][:] < x1))
+                           for g in snaps], dtype=float)
+    if not counts.size:
         raise ValueError(f"{path}: no snapshot in [{t0:g}, {t1:g}] s; widen the window")
-    return float(np.mean(counts)) * dx * dx / (x1 - x0)
+    return t, counts * dx * dx / (x1 - x0)
+
+
+def mean_depth(path, t0: float, t1: float, x0: float, x1: float, relax_time: float = 0.0) -> float:
+    """The precursor's mean fluid depth over x0 <= x < x1 in the snapshots of [t0, t1] [m]
+    (depth_series). With `relax_time` tau > 0, the depth it settles at if it approaches it as
+    d_inf - A exp(-t / tau): d_inf = d_mean + tau d'(t), the slope d' fitted over the window by
+    least squares (a flume's level relaxes over tau = D / (sqrt(g H) - U), D from the step to the
+    outflow: docs/verification.md, "Does the damping zone hold the level back?")."""
+    t, depth = depth_series(path, t0, t1, x0, x1)
+    if relax_time <= 0.0:
+        return float(depth.mean())
+    if t.size < 3:
+        raise ValueError(f"{path}: {t.size} snapshot(s) in [{t0:g}, {t1:g}] s, too few for the depth's "
+                         "trend; widen the window or drop --relax-time")
+    return float(depth.mean() + relax_time * np.polyfit(t, depth, 1)[0])
 
 
 def case_depth(doc: dict, x0: float, x1: float) -> float:
@@ -176,15 +194,16 @@ def match_depth(doc: dict, surface_box: int, x_range, depth: float, tries: int =
 
 
 def hold_precursor_depth(doc: dict, precursor, surface_box: int, t0: float, t1: float,
-                         precursor_level: float) -> tuple[dict, float]:
+                         precursor_level: float, relax_time: float = 0.0) -> tuple[dict, float]:
     """The warm case `doc` (warm_case's) raised by match_depth so that behind the body it starts
-    with the precursor's mean depth over [t0, t1] about its own level (the elevations kept, as
-    warm_case keeps them), over the x range both surface boxes cover; returns it and the raise."""
+    with the precursor's mean depth over [t0, t1] (or the one its trend settles at: mean_depth's
+    `relax_time`) about its own level (the elevations kept, as warm_case keeps them), over the x
+    range both surface boxes cover; returns it and the raise."""
     with open_result(precursor) as f:
         pre = yaml.safe_load(f["meta"].attrs["case_yaml"])
     ours, theirs = doc["fluid"][surface_box]["box"], pre["fluid"][surface_box]["box"]
     x_range = (max(ours[0][0], theirs[0][0]), min(ours[1][0], theirs[1][0]))
-    depth = float(ours[1][1]) + mean_depth(precursor, t0, t1, *x_range) - precursor_level
+    depth = float(ours[1][1]) + mean_depth(precursor, t0, t1, *x_range, relax_time) - precursor_level
     return match_depth(doc, surface_box, x_range, depth)
 
 
@@ -327,12 +346,18 @@ def main(argv=None) -> int:
     p.add_argument("--overlap", type=float, default=0.5,
                    help="length [m] over which the column tops beyond the gauge are matched to it (default 0.5)")
     p.add_argument("--surface-box", type=int, default=-1, help="fluid box with the free surface (default last)")
+    p.add_argument("--relax-time", type=float, default=0.0, metavar="TAU",
+                   help="hold the depth the precursor's trend over the window settles at in an "
+                        "exponential approach of time TAU [s] (a flume's D / (sqrt(g H) - U)); "
+                        "default 0: its mean depth")
     a = p.parse_args(argv)
     with open(a.case) as fh:
         case = yaml.safe_load(fh)
     t0, t1 = a.window
     if not t1 > t0:
         p.error(f"--window {t0:g} {t1:g}: the end must come after the start")
+    if not a.relax_time >= 0.0:
+        p.error(f"--relax-time {a.relax_time:g}: give a time of at least 0 s")
     box = a.surface_box % len(case["fluid"])
     try:
         with open_result(a.precursor) as f:
@@ -342,7 +367,7 @@ def main(argv=None) -> int:
         surface = extended_surface(mean_surface(a.precursor, a.probe, t0, t1), flow, a.overlap)
         level = float(precursor["fluid"][box]["box"][1][1])
         out, raised = hold_precursor_depth(warm_case(case, flow, surface, box, level), a.precursor, box,
-                                           t0, t1, level)
+                                           t0, t1, level, a.relax_time)
     except (ValueError, KeyError, OSError, ResultError) as err:
         print(f"python -m sphcore.study.warm: {err}", file=sys.stderr)
         return 2
@@ -350,7 +375,8 @@ def main(argv=None) -> int:
     print(f"{a.output}: mean flow of {flow['snapshots']} snapshots in [{t0:g}, {t1:g}] s on "
           f"{flow['u'].shape[1]} x {flow['u'].shape[0]} cells, surface from {surface[0].size} columns, "
           f"raised by {raised * 1e3:+.2f} mm ({raised / float(case['dx']):+.3f} dx) to hold the "
-          "precursor's mean depth")
+          + ("precursor's mean depth" if a.relax_time == 0.0 else
+             f"depth the precursor's trend settles at over {a.relax_time:g} s"))
     return 0
 
 

@@ -117,6 +117,25 @@ def test_mean_depth_counts_the_fluid_behind_the_step(tmp_path):
         warm.mean_depth(tmp_path / "p.h5", 5.0, 6.0, 0.5, 2.0)
 
 
+def test_relax_time_extrapolates_the_depth_trend_to_where_it_settles(tmp_path):
+    # snapshots at 1, 2, 3, 4 s holding 3, 4, 5, 6 rows of 0.1 m behind the step: 0.1 m/s
+    with h5py.File(tmp_path / "p.h5", "w") as f:
+        f.create_group("meta").attrs.update({"complete": True, "case_yaml": CASE})
+        for n in range(4):
+            s = f.create_group(f"snapshots/{n:05d}")
+            s.attrs["t"] = 1.0 + n
+            bx, bz = np.meshgrid(np.arange(0.55, 2.0, 0.1), np.arange(0.05, 0.3 + 0.1 * n, 0.1))
+            s["x"], s["z"] = bx.ravel(), bz.ravel()
+            s["kind"] = np.zeros(bx.size, dtype=np.int8)
+    t, depth = warm.depth_series(tmp_path / "p.h5", 0.0, 5.0, 0.5, 2.0)
+    assert t == pytest.approx([1, 2, 3, 4]) and depth == pytest.approx([0.3, 0.4, 0.5, 0.6])
+    assert warm.mean_depth(tmp_path / "p.h5", 0.0, 5.0, 0.5, 2.0) == pytest.approx(0.45)
+    # d_inf = mean + tau d': 0.45 + 2 s x 0.1 m/s
+    assert warm.mean_depth(tmp_path / "p.h5", 0.0, 5.0, 0.5, 2.0, relax_time=2.0) == pytest.approx(0.65)
+    with pytest.raises(ValueError, match="too few for the depth's trend"):
+        warm.mean_depth(tmp_path / "p.h5", 0.0, 2.5, 0.5, 2.0, relax_time=2.0)
+
+
 def test_match_depth_raises_the_profile_to_the_depth_asked():
     doc = yaml.safe_load(FINE)
     x = np.linspace(0.0, 1.5, 151)
@@ -147,6 +166,10 @@ def test_cli_refuses_a_window_without_snapshots(tmp_path, capsys):
     assert "no such result file" in capsys.readouterr().err
     assert warm.main([str(tmp_path / "p.h5"), str(tmp_path / "case.yaml"), str(out), "--window", "0.4", "1.1"]) == 0
     assert "to hold the precursor's mean depth" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        warm.main([str(tmp_path / "p.h5"), str(tmp_path / "case.yaml"), str(out), "--window", "0.4", "1.1",
+                   "--relax-time", "-1"])
+    assert "--relax-time -1: give a time of at least 0 s" in capsys.readouterr().err
     warmed = parse_case(out.read_text())   # cells of 2 precursor dx by default
     assert warmed.fluid[1].profile is not None
     assert warmed.fluid[1].velocity_field.x[:2] == pytest.approx((0.1, 0.3))
