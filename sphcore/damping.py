@@ -7,11 +7,12 @@ velocity u_t takes
     u <- u_t + (u - u_t) max(0, 1 - dt beta f^2),   f = clamp((x - x0) / (x1 - x0), 0, 1),
 
 per velocity component: no damping at x0, the full rate from x1 on (the zone reaches to the end
-of the domain). A zone with `components: vertical` relaxes w only: a long wave, whose velocity is
-horizontal (u' = eta sqrt(g / H)), then crosses the zone to an outflow that radiates it
-(sphcore.openbc), where relaxing u too holds it back (u pinned to the stream's over the zone),
-while the orbital motion of a shorter wave, whose w is as large as its u in deep water, is still
-absorbed. The quadratic ramp lets a wave enter without reflecting at a step in damping; a
+of the domain). A zone with `components: vertical` relaxes w only, leaving a long wave's
+horizontal velocity (u' = eta sqrt(g / H)) free to carry it across the zone while the orbital
+motion of a shorter wave, whose w is as large as its u in deep water, is still damped. On a stream
+at depth Froude number 0.7 a level excess left no faster so than with both components relaxed or
+with no zone: the upstream transit at sqrt(g H) - U sets the pace (docs/verification.md, "Does the
+damping zone hold the level back?"). The quadratic ramp lets a wave enter without reflecting at a step in damping; a
 ramp of a wavelength or more absorbs best (Altomare et al.). Zones overlap by applying each in
 turn, in the case's order. The density and position are left alone. Parallel over particles,
 each written by one thread: bitwise reproducible.

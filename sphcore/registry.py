@@ -160,9 +160,8 @@ OPEN_BOUNDARY_KIND = Choice(
 DAMPING_COMPONENTS = Choice(
     "damping_zones[].components",
     Option("both", 0, "u and w relax to the target velocity (Altomare et al. 2017)"),
-    Option("vertical", 1, "only w relaxes: a long wave's horizontal velocity passes the zone "
-                          "to an outflow that radiates it, while the orbital motion of shorter "
-                          "waves is still damped"),
+    Option("vertical", 1, "only w relaxes: a long wave's horizontal velocity is left free, "
+                          "the orbital motion of shorter waves is still damped"),
 )
 
 PROBE_KIND = Choice(
