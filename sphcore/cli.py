@@ -1,4 +1,4 @@
-"""Command line: `sphcore run | check | info | schema | view | bench`.
+"""Command line: `sphcore run | check | info | partial | schema | view | bench`.
 
 Bad input (a case, a result file, a flag, a foreign checkpoint) gives one line on stderr and exit
 code 2, before any computation; a failed run gives its one-line diagnosis and exit code 1; a run
@@ -77,6 +77,11 @@ def build_parser():
     c.add_argument("case")
     i = sub.add_parser("info", help="summarise a result file")
     i.add_argument("result")
+    a = sub.add_parser("partial", help="assemble a result file from a run in progress (its newest "
+                       "checkpoint and the snapshots before it), for analysis while it goes on")
+    a.add_argument("case", help="the run's case YAML file")
+    a.add_argument("run_output", metavar="OUT.h5", help="the run's -o file (its OUT.h5.work/ is read)")
+    a.add_argument("-o", "--output", required=True, help="partial result HDF5 file to write")
     sub.add_parser("schema", help="print the JSON Schema of case files (as docs/case.schema.json)")
     v = sub.add_parser("view", help="open a result's particles in ParaView (standard view)")
     v.add_argument("result", help="XDMF sidecar (OUT.xdmf) or result file (OUT.h5)")
@@ -143,13 +148,15 @@ def cmd_info(args):
     from .io import open_result
     with open_result(args.result) as f:
         m = f["meta"].attrs
-        print(f"{args.result}: complete, sphcore {m['sphcore_version']} ({m['git_revision'][:12]})")
+        state = (f"partial, to t = {m['t_end']:.6g} s from {m['partial_from']}" if m.get("partial")
+                 else "complete")
+        print(f"{args.result}: {state}, sphcore {m['sphcore_version']} ({m['git_revision'][:12]})")
         print(f"particles: {m['n_fluid']} fluid, {m['n_wall']} wall, {m['n_body']} body; "
               f"dx = {m['dx']:g} m, h = {m['h']:.6g} m, c0 = {m['c0']:.6g} m/s")
         d = f["diagnostics"]
         t = d["t"][:]
         print(f"time: 0 to {t[-1]:.6g} s in {m['steps']} steps, wall {m['wall_time_s']:.1f} s "
-              f"on {m['threads']} threads; MLS fallbacks {m['mls_fallbacks']}")
+              f"on {m.get('threads', '?')} threads; MLS fallbacks {m['mls_fallbacks']}")
         phases = json.loads(m.get("phase_ms_per_step", "null"))
         if phases:
             total = sum(phases.values())
@@ -161,6 +168,14 @@ def cmd_info(args):
         print(f"snapshots: {len(f['snapshots'])}; probes: "
               + ", ".join(f"{k} ({f['probes'][k].attrs['kind']}, {len(f['probes'][k]['t'])} samples)"
                           for k in f["probes"]))
+
+
+def cmd_partial(args):
+    from .case import load_case
+    from .partial import assemble_partial
+    done = assemble_partial(load_case(args.case), args.run_output, args.output)
+    print(f"{done['output']}: {done['snapshots']} snapshots and the series to t = {done['t']:.6g} s "
+          f"(step {done['steps']}) from {done['checkpoint']}")
 
 
 def cmd_schema(args):
@@ -195,7 +210,8 @@ def cmd_bench(args):
             print(format_timers(row), flush=True)
 
 
-COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "schema": cmd_schema,
+COMMANDS = {"run": cmd_run, "check": cmd_check, "info": cmd_info, "partial": cmd_partial,
+            "schema": cmd_schema,
             "view": cmd_view, "bench": cmd_bench}
 
 

@@ -65,28 +65,33 @@ class Recorder:
 
     def probe_tables(self):
         """{name: (attrs, arrays)} for io.write_result."""
-        out = {}
-        for p in self.sim.case.probes:
-            rec = self.series[p.name]
-            attrs = {"kind": p.kind}
-            arrays = {"t": np.asarray(rec["t"])}
-            if p.kind != "force":
-                attrs["frame"] = p.frame
-            if p.kind == "surface":
-                arrays["x"] = np.asarray(p.x, dtype=np.float64)
-                arrays["x_abs"] = np.asarray(rec.get("x_abs", []))
-                arrays["z_surface"] = np.asarray(rec.get("z_surface", []))
-            elif p.kind == "pressure":
-                arrays["points"] = np.asarray(p.points, dtype=np.float64)
-                arrays["p"] = np.asarray(rec.get("p", []))
-            elif p.kind == "flux":
-                arrays["x"] = np.asarray(p.x, dtype=np.float64)
-                arrays["z"] = np.asarray(p.z, dtype=np.float64)
-                arrays["x_abs"] = np.asarray(rec.get("x_abs", []))
-                arrays["q"] = np.asarray(rec.get("q", []))
-            else:
-                attrs["body"] = p.body
-                arrays["fx"] = np.asarray(rec.get("fx", []))
-                arrays["fz"] = np.asarray(rec.get("fz", []))
-            out[p.name] = (attrs, arrays)
-        return out
+        return probe_tables(self.sim.case, self.series)
+
+
+def probe_tables(case, series):
+    """{name: (attrs, arrays)} for io.write_result, from a run's probe series {name: {key: list}}."""
+    out = {}
+    for p in case.probes:
+        rec = series[p.name]
+        attrs = {"kind": p.kind}
+        arrays = {"t": np.asarray(rec["t"])}
+        if p.kind != "force":
+            attrs["frame"] = p.frame
+        if p.kind == "surface":
+            arrays["x"] = np.asarray(p.x, dtype=np.float64)
+            arrays["x_abs"] = np.asarray(rec.get("x_abs", []))
+            arrays["z_surface"] = np.asarray(rec.get("z_surface", []))
+        elif p.kind == "pressure":
+            arrays["points"] = np.asarray(p.points, dtype=np.float64)
+            arrays["p"] = np.asarray(rec.get("p", []))
+        elif p.kind == "flux":
+            arrays["x"] = np.asarray(p.x, dtype=np.float64)
+            arrays["z"] = np.asarray(p.z, dtype=np.float64)
+            arrays["x_abs"] = np.asarray(rec.get("x_abs", []))
+            arrays["q"] = np.asarray(rec.get("q", []))
+        else:
+            attrs["body"] = p.body
+            arrays["fx"] = np.asarray(rec.get("fx", []))
+            arrays["fz"] = np.asarray(rec.get("fz", []))
+        out[p.name] = (attrs, arrays)
+    return out

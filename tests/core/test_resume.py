@@ -146,6 +146,45 @@ def test_leapfrog_run_stopped_by_its_wall_clock_resumes_bitwise_identical(tmp_pa
     assert_identical(ref, out)
 
 
+def test_partial_result_is_the_first_part_of_the_finished_run(reference, tmp_path, capsys):
+    """`sphcore partial` on a stopped run: its snapshots and series are bitwise the first part of
+    the uninterrupted run's, and /meta says where it ends; its own output and a foreign case are
+    refused in one line."""
+    case_path, ref = reference
+    case = parse_case(case_path.read_text())
+    out, part = tmp_path / "run.h5", tmp_path / "part.h5"
+    for attempt in range(200):
+        with pytest.raises(RunInterrupted):
+            run_case(case, out, threads=2, progress=False, resume=attempt > 0,
+                     checkpoint_steps=100, max_wall_time_s=0.3)
+        if len(list((tmp_path / "run.h5.work" / "snapshots").glob("*.h5"))) >= 3:
+            break
+    capsys.readouterr()
+    assert main(["partial", str(case_path), str(out), "-o", str(part)]) == 0
+    assert "snapshots and the series to t =" in capsys.readouterr().out
+    got, full = datasets(part), datasets(ref)
+    n = got["diagnostics/t"].size
+    assert 0 < n < full["diagnostics/t"].size
+    assert len({k.split("/")[1] for k in got if k.startswith("snapshots/")}) >= 3
+    for key, value in got.items():
+        if key.startswith("snapshots/") or key == "connectivity":
+            assert np.array_equal(value, full[key], equal_nan=True), key
+        elif key.startswith(("diagnostics/", "probes/")) and key.split("/")[-1] not in ("x", "points"):
+            assert np.array_equal(value, full[key][:n], equal_nan=True), key
+    with h5py.File(part, "r") as f:
+        m = f["meta"].attrs
+        last = got["diagnostics/t"][-1]   # the checkpoint lies between two probe samples
+        assert m["partial"] and last <= m["t_end"] < last + 0.01 + 1e-9 and m["steps"] > 0
+    assert main(["info", str(part)]) == 0
+    assert "partial, to t =" in capsys.readouterr().out
+    assert main(["partial", str(case_path), str(out), "-o", str(out)]) == 2
+    other = tmp_path / "other.yaml"
+    other.write_text(CASE.replace("velocity: [-0.5, 0.0]", "velocity: [-0.6, 0.0]"))
+    assert main(["partial", str(other), str(out), "-o", str(part)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 2 and "own output" in err[0] and "another case" in err[1]
+
+
 def test_checkpoints_keep_last_two_and_foreign_one_is_refused(tmp_path, capsys):
     case = parse_case(CASE)
     out = tmp_path / "x.h5"
