@@ -20,6 +20,10 @@ flume:                 # the flume's geometry (also read by the plan's cost tabl
                        # flow of a precursor run at this T/dx, which takes out the start-up
                        # transient (sphcore.study.warm; docs/verification.md, "A warm start")
   precursor_periods: 1 # the precursor's mean over this many transient periods
+  warm_depth: settled  # a warm case's depth: where the precursor's trend settles over the time
+                       # a long wave takes against the stream from the outflow to the step
+                       # (mean: the precursor's mean; docs/verification.md, "Does the damping
+                       # zone hold the level back?")
   floor: fixed         # the floor at rest (a flume's); belt: it slides at U as the towed tank's
                        # floor does in the body's frame (at Fr_T = 2.5 the wavelength +1.0 % of
                        # linear theory against +5.2 % at rest; docs/verification.md)

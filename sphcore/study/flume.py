@@ -56,6 +56,15 @@ def outflow_reflection(flume: dict, distance: float, speed: float, depth: float,
     return math.inf if radiating(flume) else reflection_arrival(distance, speed, depth, g)
 
 
+def level_relaxation_time(distance: float, speed: float, depth: float, g: float) -> float:
+    """tau = D / (c - U), c = sqrt(g H): the time a long wave takes against the stream from the
+    outflow to the step, D upstream; the flume's level relaxes to its settled depth at this pace
+    (docs/verification.md, "Does the damping zone hold the level back?"). 0 for U >= c, where
+    no long wave travels upstream."""
+    c = math.sqrt(g * depth)
+    return distance / (c - speed) if c > speed else 0.0
+
+
 def reflection_free_distance(end: float, speed: float, depth: float, g: float) -> float:
     """The transom-outflow distance D whose long-wave reflection (:func:`reflection_arrival`) is
     back at the step at ``end``: D = end (c^2 - U^2) / (2 c), c = sqrt(g H) (0 for U >= c)."""

@@ -5,8 +5,9 @@ A towed case's transom moves with its body; a flume's (body at rest) stays, its 
 the stream behind the step. Surface: z_s(t, xi) = still + zeta(xi) + a sin(omega t - k xi) with
 zeta the linear dry-transom wave -T cos(k xi) (k = 2 pi / wavelength) unless ``profile`` is
 given; force fx = drag; the fluid's mass m0 (1 - mass_loss t / t_end); in the snapshots the
-fluid fills the dx lattice behind the transom to still level and moves at the stream's speed in
-a flume, rests in a towed tank.
+fluid fills the dx lattice behind the transom to still level (or, with ``depth_rate``, to
+still + depth_rate (t - t_end), its top row over that fraction of its columns, spread evenly) and moves at the
+stream's speed in a flume, rests in a towed tank.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ FAKE_MASS = 500.0  # kg/m of fluid at t = 0
 
 def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, period=0.5,
                       drag=12.0, profile=None, steps=100, wall_time_s=1.5, threads=1,
-                      mass_loss=0.0):
+                      mass_loss=0.0, depth_rate=0.0):
     case = yaml.safe_load(case_text)
     body = case["bodies"][0]
     (xb0, zb0), (xb1, zb1) = body["box"]
@@ -71,10 +72,15 @@ def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, p
             ts = i * case["time"]["snapshot_every"]
             xt = float(np.interp(ts, t, x_transom))
             # the water behind the transom on the dx lattice up to still level, and 10 body particles
-            wx, wz = np.meshgrid(np.arange(xt + 0.5 * dx, stream_x1, dx), np.arange(0.5 * dx, still, dx))
+            rows, part = divmod((still + depth_rate * (ts - end)) / dx, 1.0)
+            cols = np.arange(xt + 0.5 * dx, stream_x1, dx)
+            wx, wz = np.meshgrid(cols, (np.arange(int(rows)) + 0.5) * dx)
+            j = np.arange(cols.size)   # that fraction of the columns, spread evenly along the row
+            top = cols[np.floor((j + 1) * part + 1e-9) > np.floor(j * part + 1e-9)]
+            wx, wz = np.concatenate([wx.ravel(), top]), np.concatenate([wz.ravel(), np.full(top.size, (rows + 0.5) * dx)])
             n = wx.size
-            xs = np.concatenate([wx.ravel(), np.linspace(xt - 1, xt, 10)])
-            zs = np.concatenate([wz.ravel(), np.full(10, zb0)])
+            xs = np.concatenate([wx, np.linspace(xt - 1, xt, 10)])
+            zs = np.concatenate([wz, np.full(10, zb0)])
             s = f.create_group(f"snapshots/{i:05d}")
             s.attrs["t"] = ts
             u = np.concatenate([np.full(n, 0.0 if towed else speed), np.zeros(10)])

@@ -173,3 +173,60 @@ def test_cli_refuses_a_window_without_snapshots(tmp_path, capsys):
     warmed = parse_case(out.read_text())   # cells of 2 precursor dx by default
     assert warmed.fluid[1].profile is not None
     assert warmed.fluid[1].velocity_field.x[:2] == pytest.approx((0.1, 0.3))
+
+
+def test_level_relaxation_time_is_a_long_wave_against_the_stream():
+    from sphcore.study.flume import level_relaxation_time
+
+    # c = sqrt(10 x 0.4) = 2 m/s: 5 m against a 1.5 m/s stream at 0.5 m/s
+    assert level_relaxation_time(5.0, 1.5, 0.4, 10.0) == pytest.approx(10.0)
+    assert level_relaxation_time(5.0, 2.5, 0.4, 10.0) == 0.0   # supercritical: none travels up
+
+
+def test_a_precursor_writes_enough_snapshots_for_the_depth_trend():
+    from pathlib import Path
+
+    from sphcore.study import transom
+    from sphcore.study.config import load_config
+
+    cfg = load_config(Path(__file__).parents[2] / "config/flume.yaml")
+    cfg["flume"]["precursor_draft_over_dx"] = 2.0
+    assert cfg["flume"]["warm_depth"] == "settled"   # the schema's default
+    spec = next(s for n, s in transom.study_cases(cfg).items() if n.startswith("FrT"))
+    plan = transom.plan_case(warm.precursor_spec(spec))
+    assert (plan.end_s - plan.window_start_s) / plan.snapshot_every_s >= warm.PRECURSOR_SNAPSHOTS - 1e-9
+
+
+def test_a_warm_case_holds_the_depth_its_precursor_settles_at(tmp_path):
+    """flume.warm_depth: the warm case's depth is the precursor's mean over its window, or
+    (settled) that plus tau d' with tau the flume's level_relaxation_time."""
+    import sys
+    from pathlib import Path
+
+    from sphcore.study import transom
+    from sphcore.study.config import load_config
+    from sphcore.study.flume import level_relaxation_time
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from fake_result import write_fake_result
+
+    cfg = load_config(Path(__file__).parents[2] / "config/flume.yaml")
+    cfg["flume"]["precursor_draft_over_dx"] = 2.0
+    name, spec = next((n, s) for n, s in transom.study_cases(cfg).items() if n.startswith("FrT2.50"))
+    pre_case, pre_plan, pre_run = tmp_path / "pre.yaml", tmp_path / "pre.plan.json", tmp_path / "pre.h5"
+    pre = transom.write_case(warm.precursor_spec(spec), pre_case, pre_plan)
+    tau = level_relaxation_time(pre.outflow_x_m - pre.x_transom0_m, pre.speed_m_per_s, pre.depth_m,
+                                cfg["gravity_m_per_s2"])
+    rate = 0.05 * pre.dx_m / tau   # the settled depth lies 0.05 dx above the window's mean
+    write_fake_result(pre_run, pre_case.read_text(), depth_rate=rate)
+    depths = {}
+    for how in ("mean", "settled"):
+        spec["flume"] = {**spec["flume"], "warm_depth": how}
+        warm.write_warm_case(spec, tmp_path / f"{how}.yaml", tmp_path / f"{how}.plan.json", pre_run, pre_plan)
+        doc = yaml.safe_load((tmp_path / f"{how}.yaml").read_text())
+        box = doc["fluid"][-1]["box"]   # the surface box behind the step (the x range matched)
+        depths[how] = warm.case_depth(doc, box[0][0], box[1][0])
+    dx = transom.read_plan(tmp_path / "mean.plan.json").dx_m
+    assert 8.0 < tau < 15.0   # about 10.8 s at Fr_T = 2.5 (docs/verification.md)
+    # match_depth fills a staircase in the raise: within 0.05 dx of the depth asked
+    assert depths["settled"] - depths["mean"] == pytest.approx(0.05 * pre.dx_m, abs=0.05 * dx)

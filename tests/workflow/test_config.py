@@ -79,7 +79,7 @@ def test_setup_defaults_to_towed_and_the_flume_to_its_schema_defaults():
     check_config(cfg, SCHEMA)
     assert cfg["setup"] == "towed"
     assert cfg["flume"] == {"plate_over_draft": 10, "outflow_wavelengths": 1, "buffer_layers": 4,
-                            "outflow": "fixed", "damping_rate": 0, "precursor_draft_over_dx": 0,
+                            "outflow": "fixed", "damping_rate": 0, "precursor_draft_over_dx": 0, "warm_depth": "settled",
                             "precursor_periods": 1, "floor": "fixed"}
     cfg = load()
     cfg["flume"] = {"plate_over_draft": 12}

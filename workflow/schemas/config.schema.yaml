@@ -62,6 +62,12 @@ properties:
                                 description: "> 0: each Fr_T case starts warm from the mean flow of a
                                   precursor run of its flume at this T/dx (sphcore.study.warm), which
                                   removes most of the start-up transient; 0: a cold start"}
+      warm_depth: {enum: [mean, settled], default: settled,
+                   description: "the depth a warm case starts at: mean, the precursor's mean over
+                     its window; settled, the depth its trend over the window settles at,
+                     d_mean + tau d'(t), tau = D / (sqrt(g H) - U) with D from the step to the
+                     outflow: the flume's level relaxes at the pace of a long wave against the
+                     stream (docs/verification.md, \"Does the damping zone hold the level back?\")"}
       precursor_periods: {type: number, exclusiveMinimum: 0, default: 1,
                           description: "the precursor's window (its mean), in start-up transient periods"}
       floor: {enum: [fixed, belt], default: fixed,
