@@ -191,6 +191,17 @@ def mean_drag(t, fx, mask, travel_sign: float = -1.0) -> float:
     return float(-np.sign(travel_sign) * np.nanmean(fx))
 
 
+def spray_flux(samples) -> float:
+    """The flux [m^2/s per m of span] the body throws forward: the least-squares slope of the spray
+    area (sphcore.study.surface.spray_area) over the window's snapshots [[t, area], ...]; NaN
+    with fewer than two. In a tank too shallow for the stream (U > sqrt(g H)) no wave carries
+    the water a body displaces downstream, and the forward flux tends to U T (mass balance)."""
+    a = np.asarray(samples or [], dtype=float).reshape(-1, 2)
+    if a.shape[0] < 2 or np.ptp(a[:, 0]) <= 0.0:
+        return math.nan
+    return float(np.polyfit(a[:, 0], a[:, 1], 1)[0])
+
+
 def particle_count(run: dict) -> int:
     """Particles of a run at its end from its /meta: fluid, walls, bodies and the open
     boundaries' buffers (none in a towed case; a result without the keys counts none)."""
@@ -228,7 +239,8 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
     column ``flags`` lists, separated by "; ", what limits the row: non-stationary window, max
     RMS below the noise floor, window below its targets, the fore wall's reflection inside it,
     a cavity under the hull's bottom (:func:`bottom_cavity`), fluid lost or gained through open
-    boundaries by more than a mean level of ``max_level_change_over_T`` T (sphcore.study.balance).
+    boundaries by more than a mean level of ``max_level_change_over_T`` T (sphcore.study.balance),
+    a forward spray flux above ``max_spray_flux_over_UT`` U T (:func:`spray_flux`).
     """
     from sphcore.study.balance import fluid_balance
     from sphcore.study.cost import transient_period, window_flags
@@ -264,6 +276,8 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
              + _flag(below, "below noise floor") + ([window] if window else [])
              + _flag(cavity > analysis["max_bottom_cavity_over_T"] * T, "hull-bottom cavity")
              + _flag(level < -limit, "fluid lost") + _flag(level > limit, "fluid gained"))
+    spray = spray_flux(run.get("spray_area_m2_per_m")) / (plan.speed_m_per_s * T)
+    flags += _flag(spray > analysis["max_spray_flux_over_UT"], "bow spray")
     drag = mean_drag(force["t_s"], force["fx_N_per_m"], in_window)
     lift = mean_lift(force["fz_N_per_m"], in_window)
     return {
@@ -309,6 +323,7 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "mean_lift_N_per_m": lift,
         # a planing plate at 4 deg: L/D near 1/tan(4 deg) = 14 less friction (Savitsky 1964)
         "lift_to_drag": lift / drag if drag > 0.0 else math.nan,
+        "spray_flux_over_UT": spray,
     }
 
 

@@ -15,7 +15,9 @@ the still-water line, Z_FS - Z_T = surface above the transom's lower edge, as th
                      bottom_gap_m: the window's mean gap under the body's bottom, per tenth of
                      its length from the bow (:func:`bottom_gaps`), rho0 and fluid_mass_kg_per_m:
                      the fluid's mass at t = 0, the window's start and its end (the
-                     diagnostics' series, linearly interpolated; open boundaries change it)
+                     diagnostics' series, linearly interpolated; open boundaries change it),
+                     spray_area_m2_per_m: [t, area] of each window snapshot, the fluid more
+                     than T above still water on the bow's side of the transom (:func:`spray_area`)
 """
 
 from __future__ import annotations
@@ -103,6 +105,17 @@ def bottom_gaps(snap: dict, x_transom: float, still_z: float, sections: int = BO
     return gaps
 
 
+def spray_area(snap: dict, x_transom: float, bow_side: float, still_z: float, draft: float,
+               dx: float) -> float:
+    """Area [m^2 per m of span] of the fluid more than one draft T above still water on the bow's
+    side of the transom (x - x_transom of sign ``bow_side``): the spray and the water piled up
+    ahead of the body, each particle dx^2. Its growth over the window is the flux the body throws
+    forward (metrics.spray_flux)."""
+    fluid = snap["kind"] == FLUID
+    ahead = bow_side * (snap["x"] - x_transom) > 0.0
+    return float(np.count_nonzero(fluid & ahead & (snap["z"] > still_z + draft))) * dx * dx
+
+
 def window_snapshots(times: dict, start: float, end: float) -> list:
     """Names of the snapshots inside the window [start, end]."""
     return [n for n, t in times.items() if start - 1e-9 <= t <= end + 1e-9]
@@ -165,15 +178,18 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4,
 
     times = res["snapshot_times"]
     inside = window_snapshots(times, plan.window_start_s, plan.end_s) or [name]
-    gaps = np.array([bottom_gaps(read_snapshot(run_path, n), transom_x(res, times[n]), still)
-                     for n in inside])
+    snaps = {n: read_snapshot(run_path, n) for n in inside}
+    gaps = np.array([bottom_gaps(snaps[n], transom_x(res, times[n]), still) for n in inside])
+    bow_side = -1.0   # behind the transom is +x (see xs above), the bow on the -x side
+    spray = [[times[n], spray_area(snaps[n], transom_x(res, times[n]), bow_side, still, T, plan.dx_m)]
+             for n in sorted(inside, key=times.get)]
     finite = np.isfinite(gaps)
     mean_gap = np.where(finite.any(axis=0), np.where(finite, gaps, 0.0).sum(axis=0)
                         / np.maximum(finite.sum(axis=0), 1), np.nan)
     info = dict(res["meta"], snapshot=name, snapshot_t_s=ts, samples=int(nt),
                 window_samples=int(mask.sum()),
                 bottom_gap_m=[None if not np.isfinite(v) else float(v) for v in mean_gap],
-                rho0=res["rho0"], fluid_mass_kg_per_m={
+                spray_area_m2_per_m=spray, rho0=res["rho0"], fluid_mass_kg_per_m={
                     k: float(np.interp(v, res["mass_t"], res["mass"])) for k, v in
                     (("start", 0.0), ("window_start", plan.window_start_s), ("window_end", plan.end_s))})
     Path(out["run"]).write_text(json.dumps(info, indent=1, default=str) + "\n")

@@ -161,6 +161,9 @@ def test_extract_and_case_metrics_on_a_fake_result(tmp_path, setup):
     assert row["transom_dry_fraction"] == pytest.approx(1.0, abs=0.05)  # -T cos(k dx) at 1 dx
     # a towed tank and this flume hold their fluid: no mass change, no flag
     assert row["fluid_mass_change_run"] == 0.0 and row["mean_level_change_over_T"] == 0.0
+    # the fake fluid lies behind the transom only: nothing thrown ahead, measured in the window
+    run = __import__("json").loads(out["run"].read_text())
+    assert len(run["spray_area_m2_per_m"]) >= 2 and row["spray_flux_over_UT"] == 0.0
     # the fake wake -T cos(k xi): the mean over the gauge's columns of -cos(k xi), in T
     xi = prof.xi_m.to_numpy()
     k = 2 * np.pi / lam
@@ -244,3 +247,24 @@ def test_bottom_gaps_find_a_cavity_under_the_hull():
     snap["z"][: xb.size] = np.where(xb < 0.5, still + 0.01, zb)
     assert np.all(np.isnan(bottom_gaps(snap, 1.0, still)[:4]))
     assert math.isnan(bottom_cavity([None, 0.02]))
+
+
+def test_spray_area_and_flux_count_the_fluid_thrown_ahead():
+    """Fluid more than T above still water ahead of the transom counts (dx^2 each), fluid below
+    that line, behind the transom or a body particle does not; the flux is the area's slope."""
+    from sphcore.study.metrics import spray_flux
+    from sphcore.study.surface import BODY, FLUID, spray_area
+    dx, still, T, q = 0.01, 0.5, 0.05, 0.02          # q: m^2/s thrown ahead
+
+    def snap(t):
+        n = int(round(q * t / (dx * dx)))            # the jet: n particles above the line
+        x = np.concatenate([np.full(n, 0.7), [0.9, 1.1, 0.8]])
+        z = np.concatenate([still + T + dx * (1 + np.arange(n)), [still + 0.5 * T, still + 2 * T,
+                                                                   still + 2 * T]])
+        kind = np.concatenate([np.full(n + 2, FLUID), [BODY]])
+        return {"x": x, "z": z, "kind": kind}
+
+    samples = [[t, spray_area(snap(t), 1.0, -1.0, still, T, dx)] for t in (0.5, 1.0, 1.5, 2.0)]
+    assert [a for _, a in samples] == pytest.approx([q * t for t, _ in samples])
+    assert spray_flux(samples) == pytest.approx(q)
+    assert math.isnan(spray_flux(samples[:1])) and math.isnan(spray_flux(None))
