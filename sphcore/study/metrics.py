@@ -192,10 +192,11 @@ def mean_drag(t, fx, mask, travel_sign: float = -1.0) -> float:
 
 
 def spray_flux(samples) -> float:
-    """The flux [m^2/s per m of span] the body throws forward: the least-squares slope of the spray
-    area (sphcore.study.surface.spray_area) over the window's snapshots [[t, area], ...]; NaN
-    with fewer than two. In a tank too shallow for the stream (U > sqrt(g H)) no wave carries
-    the water a body displaces downstream, and the forward flux tends to U T (mass balance)."""
+    """The flux [m^2/s per m of span] the body throws up ahead of its transom: the least-squares
+    slope of the spray area (sphcore.study.surface.spray_area) over the window's snapshots
+    [[t, area], ...]; NaN with fewer than two. In a stream too fast for the tank (U > sqrt(g H))
+    no wave carries the water a body displaces downstream, and what it throws ahead tends to
+    U T (mass balance; docs/verification.md, "The Fr_L cases' bow spray")."""
     a = np.asarray(samples or [], dtype=float).reshape(-1, 2)
     if a.shape[0] < 2 or np.ptp(a[:, 0]) <= 0.0:
         return math.nan

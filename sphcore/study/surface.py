@@ -17,7 +17,8 @@ the still-water line, Z_FS - Z_T = surface above the transom's lower edge, as th
                      the fluid's mass at t = 0, the window's start and its end (the
                      diagnostics' series, linearly interpolated; open boundaries change it),
                      spray_area_m2_per_m: [t, area] of each window snapshot, the fluid more
-                     than T above still water on the bow's side of the transom (:func:`spray_area`)
+                     than SPRAY_HEIGHT_OVER_T T above still water on the bow's side of the
+                     transom (:func:`spray_area`)
 """
 
 from __future__ import annotations
@@ -37,6 +38,9 @@ from sphcore.study.transom import FORCE_PROBE, SURFACE_PROBE, CasePlan
 OUTPUTS = ("mean_profile", "timeseries", "profiles", "force", "snapshot", "run")
 BODY, FLUID = PARTICLE_KIND.code("body"), PARTICLE_KIND.code("fluid")
 BOTTOM_SECTIONS = 10
+# spray: fluid this many T above still water, above the body's own waves (about T high) and the
+# surge a start sends ahead in a deep tank (docs/verification.md, "The Fr_L cases' bow spray")
+SPRAY_HEIGHT_OVER_T = 4.0
 
 
 def _attr(v):
@@ -105,15 +109,14 @@ def bottom_gaps(snap: dict, x_transom: float, still_z: float, sections: int = BO
     return gaps
 
 
-def spray_area(snap: dict, x_transom: float, bow_side: float, still_z: float, draft: float,
+def spray_area(snap: dict, x_transom: float, bow_side: float, still_z: float, height: float,
                dx: float) -> float:
-    """Area [m^2 per m of span] of the fluid more than one draft T above still water on the bow's
-    side of the transom (x - x_transom of sign ``bow_side``): the spray and the water piled up
-    ahead of the body, each particle dx^2. Its growth over the window is the flux the body throws
-    forward (metrics.spray_flux)."""
+    """Area [m^2 per m of span] of the fluid more than ``height`` above still water on the bow's
+    side of the transom (x - x_transom of sign ``bow_side``), each particle dx^2: the spray the
+    body throws up. Its growth over the window is the flux thrown (metrics.spray_flux)."""
     fluid = snap["kind"] == FLUID
     ahead = bow_side * (snap["x"] - x_transom) > 0.0
-    return float(np.count_nonzero(fluid & ahead & (snap["z"] > still_z + draft))) * dx * dx
+    return float(np.count_nonzero(fluid & ahead & (snap["z"] > still_z + height))) * dx * dx
 
 
 def window_snapshots(times: dict, start: float, end: float) -> list:
@@ -181,7 +184,8 @@ def extract_case(run_path, plan: CasePlan, out: dict, instantaneous: int = 4,
     snaps = {n: read_snapshot(run_path, n) for n in inside}
     gaps = np.array([bottom_gaps(snaps[n], transom_x(res, times[n]), still) for n in inside])
     bow_side = -1.0   # behind the transom is +x (see xs above), the bow on the -x side
-    spray = [[times[n], spray_area(snaps[n], transom_x(res, times[n]), bow_side, still, T, plan.dx_m)]
+    spray = [[times[n], spray_area(snaps[n], transom_x(res, times[n]), bow_side, still,
+                         SPRAY_HEIGHT_OVER_T * T, plan.dx_m)]
              for n in sorted(inside, key=times.get)]
     finite = np.isfinite(gaps)
     mean_gap = np.where(finite.any(axis=0), np.where(finite, gaps, 0.0).sum(axis=0)

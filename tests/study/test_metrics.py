@@ -250,8 +250,9 @@ def test_bottom_gaps_find_a_cavity_under_the_hull():
 
 
 def test_spray_area_and_flux_count_the_fluid_thrown_ahead():
-    """Fluid more than T above still water ahead of the transom counts (dx^2 each), fluid below
-    that line, behind the transom or a body particle does not; the flux is the area's slope."""
+    """Fluid more than the height (here 4 T) above still water ahead of the transom counts (dx^2
+    each), fluid below that line, behind the transom or a body particle does not; the flux is the
+    area's slope."""
     from sphcore.study.metrics import spray_flux
     from sphcore.study.surface import BODY, FLUID, spray_area
     dx, still, T, q = 0.01, 0.5, 0.05, 0.02          # q: m^2/s thrown ahead
@@ -259,12 +260,12 @@ def test_spray_area_and_flux_count_the_fluid_thrown_ahead():
     def snap(t):
         n = int(round(q * t / (dx * dx)))            # the jet: n particles above the line
         x = np.concatenate([np.full(n, 0.7), [0.9, 1.1, 0.8]])
-        z = np.concatenate([still + T + dx * (1 + np.arange(n)), [still + 0.5 * T, still + 2 * T,
-                                                                   still + 2 * T]])
+        z = np.concatenate([still + 4 * T + dx * (1 + np.arange(n)), [still + 3 * T, still + 5 * T,
+                                                                       still + 5 * T]])
         kind = np.concatenate([np.full(n + 2, FLUID), [BODY]])
         return {"x": x, "z": z, "kind": kind}
 
-    samples = [[t, spray_area(snap(t), 1.0, -1.0, still, T, dx)] for t in (0.5, 1.0, 1.5, 2.0)]
+    samples = [[t, spray_area(snap(t), 1.0, -1.0, still, 4 * T, dx)] for t in (0.5, 1.0, 1.5, 2.0)]
     assert [a for _, a in samples] == pytest.approx([q * t for t, _ in samples])
     assert spray_flux(samples) == pytest.approx(q)
     assert math.isnan(spray_flux(samples[:1])) and math.isnan(spray_flux(None))

@@ -176,7 +176,7 @@ properties:
       max_level_change_over_T: {$ref: "#/$defs/positive", default: 0.1,
                                 description: "flag 'fluid lost' ('fluid gained') where the fluid's mass change from t = 0 to the window's end means a mean level change below -this (above +this) x T (a flume's open boundaries; sphcore.study.balance)"}
       max_spray_flux_over_UT: {$ref: "#/$defs/positive", default: 0.1,
-                               description: "flag 'bow spray' where the area of fluid more than T above still water ahead of the transom grows over the window faster than this x U T (sphcore.study.metrics.spray_flux; in a tank shallower than U^2/g the flux tends to U T)"}
+                               description: "flag 'bow spray' where the area of fluid more than 4 T above still water ahead of the transom grows over the window faster than this x U T (sphcore.study.metrics.spray_flux; in a tank shallower than U^2/g the water the body displaces is thrown ahead, about U T)"}
 
   noise_floor:
     type: object
