@@ -32,7 +32,7 @@ probes:
   spacing_over_dx: 1.5      # surface columns every 1.5 dx (the gauge resolves ~dx anyway)
   first_xi_over_dx: 1.0     # first column 1 dx behind the transom face (xi = 0 is the body)
   samples_per_window: 200 # paper    # surface samples over the analysis window (RMS, Eq. 17)
-  snapshots_per_window: 4 # paper   # particle snapshots over the window (figures)
+  snapshots_per_window: 8 # paper   # particle snapshots over the window (figures; the spray flux fit)
 
 analysis:                   # sphcore.study.metrics, over the settled window
   wet_tolerance_over_dx: 0.5 # transom wet if the mean surface at the first column is > 0.5 dx
