@@ -48,7 +48,8 @@ def assemble_partial(case, out_path, dest):
             "n_fluid": counts["fluid"], "n_wall": counts["wall"], "n_body": counts["body"],
             "n_inflow": counts["inflow"], "n_outflow": counts["outflow"],
             "next_id": int(clock[S.C_NEXT_ID]), "h": case.h_over_dx * case.dx,
-            "c0": sound_speed(case, build_particles(case)), "dx": case.dx, "steps": int(clock[S.C_STEP]),
+            "c0": sound_speed(case, build_particles(case)), "dx": case.dx,
+            "steps": int(clock[S.C_STEP]),
             "wall_time_s": float(data["wall_s"]), "mls_fallbacks": int(clock[S.C_FALLBACKS]),
             "partial": True, "partial_from": data["path"].name, "t_end": float(clock[S.C_T])}
     write_result(dest, snapshots, data["diagnostics"], probe_tables(case, data["probes"]), meta)

@@ -255,8 +255,8 @@ PRECURSOR_SNAPSHOTS = 10  # at least, over its window: the mean flow and the dep
 def precursor_spec(spec: dict) -> dict | None:
     """The precursor of a study case's spec (None for a towed case or a flume without one): the
     flume at ``precursor_draft_over_dx``, cold, its window ``precursor_periods`` start-up
-    transient periods long with at least PRECURSOR_SNAPSHOTS snapshots in it. It depends on the config only (not on the case's own T/dx), so the
-    grids of a convergence ladder share one."""
+    transient periods long with at least PRECURSOR_SNAPSHOTS snapshots in it. It depends on the
+    config only (not on the case's own T/dx), so the grids of a convergence ladder share one."""
     from sphcore.study.names import still_name
 
     flume = spec.get("flume") if spec.get("setup") == "flume" and spec["family"] == "fr_t" else None
@@ -303,7 +303,6 @@ def write_warm_case(spec: dict, case_path, plan_path, precursor_run, precursor_p
     the precursor's mean, or with ``flume.warm_depth: settled`` the one its trend settles at over
     the flume's level_relaxation_time."""
     from sphcore.study import transom
-
     from sphcore.study.flume import level_relaxation_time
 
     plan = transom.plan_case(spec)
