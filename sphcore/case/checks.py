@@ -1,8 +1,8 @@
 """Cross checks on a schema-valid case that JSON Schema cannot express.
 
 Ordered boxes and intervals, wave amplitudes below their box height, unique names, probe frames
-and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, fluid
-inside tanks, bodies clear of walls, an initial field not combined with box velocities, the
+and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, tanks
+of whole dx, fluid inside tanks, bodies clear of walls, an initial field not combined with box velocities, the
 no-slip boundary velocity only with mDBC (its ghost nodes), damping ramps of at least dx. Each
 refusal is a one-line CaseError; a body is named bodies[i] (name).
 """
@@ -24,6 +24,7 @@ def check_case(case: Case) -> None:
     _check_boxes(case)
     _check_names(case)
     _check_periodic(case)
+    _check_tanks(case)
     _check_fluid(case)
     _check_bodies_clear_of_walls(case)
     _check_initial(case)
@@ -192,6 +193,26 @@ def _check_periodic(case: Case) -> None:
             if fluid.box[0][i] < lo - TOL * case.dx or fluid.box[1][i] > hi + TOL * case.dx:
                 raise CaseError(f"fluid[{k}].box", f"reaches outside the periodic domain [{lo:g}, {hi:g}] in {axis}",
                                 "keep fluid boxes inside the domain")
+
+
+def _check_tanks(case: Case) -> None:
+    """A tank's inner box is a whole number of dx along each walled axis: its wall rows are filled
+    box by box from each box's min corner, so with a remainder the rows step by up to 1.5 dx (or
+    crowd to 0.5 dx) where the bottom or top meets the far side wall: a hole that fluid leaks
+    through, and an mDBC face that is not dx/2 beyond the far wall's first row."""
+    for k, wall in enumerate(case.walls):
+        if not isinstance(wall, Tank):
+            continue
+        for axis, i, periodic in (("x", 0, case.periodic_x), ("z", 1, case.periodic_z)):
+            extent = wall.box[1][i] - wall.box[0][i]
+            cells = extent / case.dx
+            if periodic or abs(cells - round(cells)) <= 1e-6 * max(1.0, cells):
+                continue
+            near = sorted({math.floor(cells), math.ceil(cells)})
+            raise CaseError(f"walls[{k}].tank.box", f"its {axis}-extent {extent:g} m is {cells:.4g} dx, not a "
+                            f"whole number (dx = {case.dx:g}): the wall rows step unevenly at the far corner",
+                            f"make it {' or '.join(f'{n * case.dx:g}' for n in near)} m, or choose a dx "
+                            "that divides it")
 
 
 def _check_fluid(case: Case) -> None:
