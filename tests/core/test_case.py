@@ -267,6 +267,12 @@ REFUSALS = {
     "fluid outside tank": (dict(fluid=[{"box": [[0, 0], [1, 0.5]]}, {"box": [[2.5, 0], [3.5, 0.5]]}]),
                            "fluid[1].box", "outside every tank"),
     "fluid box too thin": (dict(fluid__0__box=[[0, 0], [1, 0.04]]), "fluid[0].box", "no particle"),
+    # 3.04 m is 30.4 dx: the floor's rows would step 1.4 dx where they meet the far side wall
+    "tank not whole dx": (dict(walls__0__tank__box=[[0, 0], [3.04, 1.5]]), "walls[0].tank.box",
+                          "x-extent 3.04 m is 30.4 dx, not a whole number (dx = 0.1): the wall rows step "
+                          "unevenly at the far corner; make it 3 or 3.1 m"),
+    "tank height not whole dx": (dict(walls__0__tank__box=[[0, 0], [3.0, 1.55]]), "walls[0].tank.box",
+                                 "z-extent 1.55 m is 15.5 dx"),
     "body into bottom": (dict(bodies__0__box=[[1.0, -0.05], [2.0, 0.8]]), "bodies[0] (hull).box", "walls[0].tank"),
     "body into side": (dict(bodies__0__box=[[2.5, 0.45], [3.1, 0.8]]), "bodies[0] (hull).box", "walls[0].tank"),
     "body into block": (dict(walls__1={"block": {"box": [[1.8, 0.0], [2.5, 0.5]]}}), "bodies[0] (hull).box", "walls[1].block"),

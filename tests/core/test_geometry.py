@@ -80,6 +80,19 @@ def test_open_tank_walls():
     assert np.all(np.isnan(p.surface_z[p.kind == WALL])) and np.all(p.body[p.kind == WALL] == -1)
 
 
+def test_whole_dx_tank_rows_are_evenly_spaced_through_the_corners():
+    # the case check refuses a tank that is not a whole number of dx: with one, every wall row runs
+    # at exactly dx spacing from one side wall through the floor into the other (no step at a corner)
+    p = build_particles(make_case([[[0.0, 0.0], [1.0, 0.5]]], [tank([[0.0, 0.0], [1.7, 0.5]], open_top=False)]))
+    walls = points(p, WALL)
+    for row in (-0.25, -0.15, -0.05, 0.55, 0.65, 0.75):
+        x = np.sort(walls[np.isclose(walls[:, 1], row), 0])
+        assert np.diff(x) == pytest.approx(np.full(x.size - 1, DX)) and x[-1] == pytest.approx(1.95)
+    for column in (-0.25, -0.05, 1.75, 1.95):
+        z = np.sort(walls[np.isclose(walls[:, 0], column), 1])
+        assert np.diff(z) == pytest.approx(np.full(z.size - 1, DX))
+
+
 def test_closed_tank_adds_top_rows():
     p = build_particles(make_case([[[0.0, 0.0], [1.0, 0.5]]], [tank([[0.0, 0.0], [1.0, 0.5]], open_top=False)]))
     walls = points(p, WALL)
