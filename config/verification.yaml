@@ -115,6 +115,9 @@ lobovsky:                      # config/verification/lobovsky_h300.yaml
   depth_m: 0.3
   arrival_level: 0.5           # p* at which the impact counts as arrived
   peak_window_T: [2.3, 3.0]
+  peak_info_average_s: 0.01    # an INFO row: the peak of the run and of the experiments' curves averaged over
+                               # 10 ms, which spreads the weakly compressible contact spike (~ rho0 c0 u_n, twice
+                               # as high at twice c0) and keeps the impact's hump (docs/verification.md)
   plateau_window_T: [3.0, 5.0]
   tolerances:
     arrival_slack_T: 0.0012    # the SPH probe interval (2e-4 s = 0.0011 in T)

@@ -113,21 +113,23 @@ SCHEME = Choice(
                        "diffusion, no shifting"),
     Option("modern", 1, "Wendland C2 kernel at h = 1.5 dx, mDBC walls with the no-slip velocity, "
                         "delta-SPH (Fourtakas, delta 0.1) in place of the MLS filter, Fickian "
-                        "shifting (A = 2), the one-evaluation leapfrog"),
+                        "shifting (A = 1) with its volume term, the one-evaluation leapfrog"),
 )
 
 # the case sections (and top-level keys) each scheme presets; keys a case gives override them.
 # modern's kernel: the cubic spline at h = 1.3 dx turns a standing wave's energy into particle-scale
 # noise (period -2.9 %, damping ratio 0.035 at nu = 1e-6); Wendland C2 at h = 1.5 dx, whose support
 # 2h = 3 dx is the three wall layers of the paper's set-up, gives -1.0 % and 0.0035
-# (docs/verification.md, "The modern scheme's kernel")
+# (docs/verification.md, "The modern scheme's kernel"); its shift: A = 1 with the volume term keeps
+# the towed transom dry within dx/2 (A = 2 without it: a standard error of 1 dx) and the dam break's
+# back-wall height on every grid (docs/verification.md, "The modern preset: A = 1 with the volume term")
 SCHEME_PRESETS = {
     "paper": {},
     "modern": {"kernel": "wendland_c2", "h_over_dx": 1.5,
                "boundary": {"model": "mdbc", "velocity": "no_slip"},
                "density_filter": {"model": "none"},
                "density_diffusion": {"model": "fourtakas", "delta": 0.1},
-               "shifting": {"model": "fickian", "coefficient": 2.0},
+               "shifting": {"model": "fickian", "coefficient": 1.0, "divergence_correction": True},
                "integrator": "leapfrog"},
 }
 

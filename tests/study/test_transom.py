@@ -420,7 +420,7 @@ def test_config_shifting_replaces_the_schemes(quick, tmp_path):
     config = copy.deepcopy(quick)
     config["physics"]["scheme"] = "modern"
     preset = transom.case_document(*_plan_and_spec(config))
-    assert preset["shifting"] == {"model": "fickian", "coefficient": 2.0}
+    assert preset["shifting"] == {"model": "fickian", "coefficient": 1.0, "divergence_correction": True}
     config["physics"]["shifting"] = {"model": "none"}
     assert schema_errors(config) == []
     plan, spec = _plan_and_spec(config)

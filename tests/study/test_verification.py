@@ -151,12 +151,34 @@ def test_lobovsky_bulk_probe_is_an_info_row():
     assert [pt[1] for pt in named[BULK_PROBE]] == [pt[1] for pt in named["sensor2"]]
     rows = V.lobovsky_rows(lobovsky_series({"probes": probes}), refs["lobovsky_sensor2"],
                            cfg["lobovsky"])
-    assert [r["pass"] for r in rows] == ["PASS", "FAIL", "PASS", "INFO"], rows
-    assert rows[2]["measured"] == pytest.approx(0.6, rel=1e-6)
-    assert rows[3]["measured"] == pytest.approx(0.9, rel=1e-6)
+    assert [r["pass"] for r in rows] == ["PASS", "FAIL", "INFO", "PASS", "INFO"], rows
+    assert rows[3]["measured"] == pytest.approx(0.6, rel=1e-6)
+    assert rows[4]["measured"] == pytest.approx(0.9, rel=1e-6)
     del probes[BULK_PROBE]
     assert len(V.lobovsky_rows(lobovsky_series({"probes": probes}), refs["lobovsky_sensor2"],
-                               cfg["lobovsky"])) == 3
+                               cfg["lobovsky"])) == 4
+
+
+def test_lobovsky_contact_spike_fails_the_1ms_peak_and_not_the_10ms_info_row():
+    """The median with a contact spike p* = 8 for 0.4 ms at T = 2.45 (the weakly compressible
+    impact's): the 1 ms peak rises by about 8 x 0.4 / 1 = 3.2 and fails; the 10 ms INFO row reads
+    the median's 10 ms peak plus at most 8 x 0.4 / 10 = 0.32; the plain median reads its own."""
+    cfg, refs = _refs()
+    ref = refs["lobovsky_sensor2"]
+    sel = (ref["T"] <= 5.2).to_numpy()
+    T = ref["T"][sel].to_numpy()
+    t = T / math.sqrt(9.81 / 0.3)
+    spike = np.where(np.abs(t - 2.45 / math.sqrt(9.81 / 0.3)) < 0.2e-3, 8.0, 0.0)
+    for extra, peak_pass in ((0.0, "PASS"), (spike, "FAIL")):
+        p = ref["median"][sel].to_numpy() + extra
+        s = pd.DataFrame({"t_s": t, "T": T, "p_star_raw": p,
+                          "p_star": V.lobovsky.moving_average(t, p, 1e-3)})
+        rows = {r["quantity"]: r for r in V.lobovsky_rows(s, ref, cfg["lobovsky"])}
+        assert rows["peak p* at sensor 2 (1 ms average)"]["pass"] == peak_pass
+        info = rows["peak p* at sensor 2 (10 ms average)"]
+        assert info["pass"] == "INFO" and info["reference"] == pytest.approx(1.856, abs=0.01)
+        # (the reference's samples are not evenly spaced, so the two averages span 197 and 200 samples)
+        assert -0.005 <= info["measured"] - info["reference"] <= (0.33 if peak_pass == "FAIL" else 0.005)
 
 
 def test_transom_verification_cases_follow_the_study_generator():

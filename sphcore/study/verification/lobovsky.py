@@ -5,11 +5,18 @@ Beside the sensor on the wall face, the probe ``BULK_PROBE`` reads the same heig
 the fluid, beyond the reach of the wall's own first fluid layer (its kernel support is 2.6-3 dx):
 its post-impact mean is an INFO row, so that the table tells the wall treatment's effect on the
 sensor from the flow's (a DBC wall's first fluid layer holds a lower pressure than the fluid
-behind it; docs/verification.md, "The Lobovsky sensor and the wall's first layer")."""
+behind it; docs/verification.md, "The Lobovsky sensor and the wall's first layer").
+
+The judged peak is the 1 ms average. A weakly compressible impact adds a spike of about
+rho0 c0 u_n at first contact, lasting about a kernel's width over c0: doubling c0 doubles it
+(docs/verification.md, "The Lobovsky peak is acoustic"). An INFO row gives the peak of both the
+run and the experiments' median averaged over ``peak_info_average_s`` (10 ms), where the spike
+is spread out and the impact's hump remains."""
 
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -20,12 +27,19 @@ from sphcore.study.verification.table import G, _fig, _save, read_run, row
 BULK_PROBE = "sensor2_bulk"
 
 
+def moving_average(t, p, span_s):
+    """p averaged over a centred window of span_s (a whole number of samples of the series t)."""
+    n = max(1, int(round(span_s / np.median(np.diff(t)))))
+    return np.convolve(p, np.ones(n) / n, mode="same")
+
+
 def _p_star(pr, H, rho0, smooth_s):
     """(raw, moving-averaged) p* of a pressure probe: the mean over its points, 0 with no fluid."""
-    p = np.nanmean(pr["p"], axis=1) / (rho0 * G * H)
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # rows of no fluid: NaN
+        p = np.nanmean(pr["p"], axis=1) / (rho0 * G * H)
     p = np.where(np.isfinite(p), p, 0.0)  # no fluid near the sensor yet: p = 0
-    n = max(1, int(round(smooth_s / np.median(np.diff(pr["t"])))))
-    return p, np.convolve(p, np.ones(n) / n, mode="same")
+    return p, moving_average(pr["t"], p, smooth_s)
 
 
 def lobovsky_series(run, H=0.3, rho0=1000.0, smooth_s=1e-3, probe="sensor2"):
@@ -62,6 +76,18 @@ def lobovsky_rows(series, ref, spec) -> list:
     pband = (float(ref["p2.5"][rsel].max()), float(ref["p97.5"][rsel].max()))
     rows.append(row("Lobovsky H=300", "peak p* at sensor 2 (1 ms average)", peak, pband, pband, "band",
                     "p*", "band: peaks of the 2.5 % and 97.5 % curves of ~100 runs"))
+    span = spec.get("peak_info_average_s")
+    if span and "p_star_raw" in series:
+        seconds_per_T = series["t_s"].iloc[-1] / T[-1]  # sqrt(H / g)
+        slow = moving_average(series["t_s"].to_numpy(), series["p_star_raw"].to_numpy(), span)
+        curves = {c: moving_average(rT * seconds_per_T, ref[c].to_numpy(), span)[rsel].max()
+                  for c in ("p2.5", "median", "p97.5")}
+        rows.append(row("Lobovsky H=300", f"peak p* at sensor 2 ({span * 1e3:g} ms average)",
+                        float(slow[sel].max()) if sel.any() else math.nan, float(curves["median"]),
+                        math.nan, "info", "p*",
+                        f"reference: the median's peak at the same average (2.5-97.5 % "
+                        f"[{curves['p2.5']:.3g}, {curves['p97.5']:.3g}]); the 1 ms row's excess is the "
+                        "acoustic spike of first contact"))
     lo, hi = spec["plateau_window_T"]
     sel, rsel = (T >= lo) & (T <= hi), (rT >= lo) & (rT <= hi)
     mband = (float(ref["p2.5"][rsel].mean()), float(ref["p97.5"][rsel].mean()))
