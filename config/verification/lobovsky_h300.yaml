@@ -1,6 +1,6 @@
 # Verification: Lobovsky et al. (2014) J. Fluids Struct. 48:407-434, dam break H = 300 mm: impact pressure at the
-# downstream wall, sensor 2 (15 mm above the floor). Geometry of Lobovsky et al. (2014), section 2: tank 1.610 m x
-# 0.600 m (closed), column 0.600 m x 0.300 m at the left wall.
+# downstream wall, sensor 2 (15 mm above the floor). Geometry from resources/dam_break/lobovsky_2014_H300_geometry_aquagpusph.csv
+# (the experimenters' AQUAgpusph set-up): tank 1.610 m x 0.600 m (closed), column 0.600 m x 0.300 m at the left wall.
 # dx = 5 mm (H/dx = 60), the largest dx of which 1.610, 0.600 and 0.300 m are whole numbers (with 6 mm the floor's
 # row stepped 1.33 dx in the downstream corner, where a modern-scheme particle leaked through: docs/verification.md);
 # the paper's model (laminar + SPS, MLS). Sensor 2 is averaged over its face: points at 11, 15 and 19 mm on the wall

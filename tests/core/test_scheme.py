@@ -19,17 +19,18 @@ def test_paper_scheme_is_the_default(make_case):
 def test_modern_scheme_presets_and_explicit_keys_override(make_case):
     case = make_case({**BASE, "scheme": "modern"})
     assert (case.boundary.model, case.shifting.model, case.shifting.coefficient,
-            case.density_filter.model, case.density_diffusion.model, case.density_diffusion.delta) \
-        == ("mdbc", "fickian", 2.0, "none", "fourtakas", 0.1)
+            case.shifting.divergence_correction, case.density_filter.model,
+            case.density_diffusion.model, case.density_diffusion.delta) \
+        == ("mdbc", "fickian", 1.0, True, "none", "fourtakas", 0.1)
     assert case.integrator == "leapfrog"
     assert (case.kernel, case.h_over_dx) == ("wendland_c2", 1.5)
     assert 2.0 * case.h <= 3 * case.dx + 1e-12      # its support fits the three wall layers
     assert case.viscosity.model == "laminar_sps"           # the paper's viscosity stays
-    tuned = make_case({**BASE, "scheme": "modern", "shifting": {"coefficient": 1.0},
+    tuned = make_case({**BASE, "scheme": "modern", "shifting": {"coefficient": 2.0},
                        "boundary": {"model": "dbc"}, "integrator": "symplectic",
                        "kernel": "cubic_spline", "h_over_dx": 1.3})
     assert (tuned.shifting.model, tuned.shifting.coefficient, tuned.boundary.model,
-            tuned.integrator, tuned.kernel, tuned.h_over_dx) == ("fickian", 1.0, "dbc",
+            tuned.integrator, tuned.kernel, tuned.h_over_dx) == ("fickian", 2.0, "dbc",
                                                                  "symplectic", "cubic_spline", 1.3)
 
 

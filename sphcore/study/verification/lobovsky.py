@@ -35,7 +35,7 @@ def moving_average(t, p, span_s):
 
 def _p_star(pr, H, rho0, smooth_s):
     """(raw, moving-averaged) p* of a pressure probe: the mean over its points, 0 with no fluid."""
-    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+    with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # rows of no fluid: NaN
         p = np.nanmean(pr["p"], axis=1) / (rho0 * G * H)
     p = np.where(np.isfinite(p), p, 0.0)  # no fluid near the sensor yet: p = 0
