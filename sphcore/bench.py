@@ -37,10 +37,12 @@ walls:
 
 
 def dx_for(particles):
-    """dx giving about `particles` in all: 2/dx^2 fluid + about LAYERS (4 + 2 * 3)/dx wall."""
+    """dx giving about `particles` in all: 2/dx^2 fluid + about LAYERS (4 + 2 * 3)/dx wall, with
+    1/dx a whole number so that the tank and the column are whole numbers of dx (sphcore.case
+    refuses a tank that is not)."""
     a, b = 2.0, LAYERS * 10.0
     inv = (-b + math.sqrt(b * b + 4.0 * a * particles)) / (2.0 * a)
-    return 1.0 / inv
+    return 1.0 / max(1, round(inv))
 
 
 def _rss_bytes(field):

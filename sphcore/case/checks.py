@@ -2,9 +2,9 @@
 
 Ordered boxes and intervals, wave amplitudes below their box height, unique names, probe frames
 and force bodies naming bodies, periodic domains of whole dx matched by tanks and fluid, tanks
-of whole dx, fluid inside tanks, bodies clear of walls, an initial field not combined with box velocities, the
-no-slip boundary velocity only with mDBC (its ghost nodes), damping ramps of at least dx. Each
-refusal is a one-line CaseError; a body is named bodies[i] (name).
+of whole dx, fluid inside tanks, bodies clear of walls, an initial field not combined with box
+velocities, the no-slip boundary velocity only with mDBC (its ghost nodes), damping ramps of at
+least dx. Each refusal is a one-line CaseError; a body is named bodies[i] (name).
 """
 
 from __future__ import annotations

@@ -129,3 +129,15 @@ def test_bench_flags_are_checked_before_any_run(flag, message, capsys):
     assert main(["bench", *flag]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith(f"sphcore: error: {message}") and "\n" not in err
+
+
+@pytest.mark.parametrize("scheme", ["paper", "modern"])
+def test_bench_cases_are_valid_near_their_target_sizes(scheme):
+    """Each default size gives a case that sphcore accepts (a whole number of dx across the tank)
+    with a particle count within 2 % of the target."""
+    from sphcore import bench
+    from sphcore.case import parse_case
+    from sphcore.geometry import build_particles
+    for target in bench.DEFAULT_SIZES:
+        case = parse_case(bench.case_text(bench.dx_for(target), scheme))
+        assert build_particles(case).x.size == pytest.approx(target, rel=0.02)

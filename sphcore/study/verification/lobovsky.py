@@ -8,10 +8,10 @@ sensor from the flow's (a DBC wall's first fluid layer holds a lower pressure th
 behind it; docs/verification.md, "The Lobovsky sensor and the wall's first layer").
 
 The judged peak is the 1 ms average. A weakly compressible impact adds a spike of about
-rho0 c0 u_n at first contact, lasting about a kernel's width over c0: doubling c0 doubles it
-(docs/verification.md, "The Lobovsky peak is acoustic"). An INFO row gives the peak of both the
-run and the experiments' median averaged over ``peak_info_average_s`` (10 ms), where the spike
-is spread out and the impact's hump remains."""
+rho0 c0 u_n at first contact, a millisecond or two long: doubling c0 doubles it (docs/verification.md,
+"The modern preset: A = 1 with the volume term"). An INFO row gives the peak of both the run
+and the experiments' median averaged over ``peak_info_average_s`` (10 ms), where the spike is
+spread out and the impact's hump remains."""
 
 from __future__ import annotations
 
