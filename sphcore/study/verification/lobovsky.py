@@ -104,7 +104,9 @@ def lobovsky_rows(series, ref, spec) -> list:
     return rows
 
 
-def lobovsky_figure(series, ref, out_png, out_pdf=None):
+def lobovsky_figure(series, ref, out_png, out_pdf=None, slow_s=None):
+    """p*(T) at sensor 2 against the experiments' band and median; with slow_s also the run's
+    p* averaged over slow_s (the INFO row's average: the contact spike spread out)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -116,6 +118,9 @@ def lobovsky_figure(series, ref, out_png, out_pdf=None):
                     label="Lobovsky et al. 2014, 2.5-97.5 %")
     ax.plot(ref["T"][sel], ref["median"][sel], "k-", lw=0.8, label="median")
     ax.plot(series["T"], series["p_star"], "C3-", lw=1, label="SPH (1 ms average)")
+    if slow_s and "p_star_raw" in series:
+        ax.plot(series["T"], moving_average(series["t_s"].to_numpy(), series["p_star_raw"].to_numpy(),
+                                            slow_s), "C1-", lw=1.2, label=f"SPH ({slow_s * 1e3:g} ms average)")
     if "p_star_bulk" in series:
         ax.plot(series["T"], series["p_star_bulk"], "C0--", lw=0.8, label="SPH, 3 dx inside the fluid")
     ax.set(xlabel="T = t sqrt(g/H)", ylabel="p / (rho g H)", xlim=(2.0, series["T"].max()),
@@ -130,5 +135,6 @@ def compare(inputs: dict, outputs: dict, vconfig: dict, refs: dict) -> list:
     s = lobovsky_series(read_run(inputs["run"]), vconfig["lobovsky"]["depth_m"])
     s.to_csv(outputs["series"], index=False)
     rows = lobovsky_rows(s, refs["lobovsky_sensor2"], vconfig["lobovsky"])
-    lobovsky_figure(s, refs["lobovsky_sensor2"], *_fig(outputs, "figure"))
+    lobovsky_figure(s, refs["lobovsky_sensor2"], *_fig(outputs, "figure"),
+                    slow_s=vconfig["lobovsky"].get("peak_info_average_s"))
     return rows
