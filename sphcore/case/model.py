@@ -7,11 +7,12 @@ and model names come from sphcore.registry.
 from __future__ import annotations
 
 import hashlib
+import json
 from dataclasses import dataclass, field
 from typing import ClassVar
 
 from ..registry import (BOUNDARY, BOUNDARY_VELOCITY, DAMPING_COMPONENTS, DENSITY_DIFFUSION,
-                        DENSITY_FILTER, INTEGRATOR, KERNEL, SCHEME, SHIFTING, VISCOSITY)
+                        DENSITY_FILTER, INTEGRATOR, KERNEL, SCHEME, SCHEME_PRESETS, SHIFTING, VISCOSITY)
 from .fluid import FluidBox, SurfaceProfile, SurfaceWave, VelocityField  # noqa: F401
 from .shapes import Body, BowRake, Box, Motion, Point, rotate_about  # noqa: F401
 
@@ -330,7 +331,11 @@ class Case:
 
 
 def case_sha256(case: Case) -> str:
-    """Hex sha256 of the case YAML as read."""
-    return hashlib.sha256(case.source_text.encode("utf-8")).hexdigest()
+    """Hex sha256 of the case YAML as read and of the preset its scheme fills in: a result or a
+    checkpoint made under another preset of the same scheme is not this case's (the paper's
+    preset is empty, so its hash is the text's)."""
+    preset = SCHEME_PRESETS[case.scheme]
+    text = case.source_text + (f"\n# scheme preset: {json.dumps(preset, sort_keys=True)}" if preset else "")
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 

@@ -144,6 +144,19 @@ def test_source_text_and_sha256():
     assert case_sha256(parse_case(case_text())) != case_sha256(case)
 
 
+def test_sha256_of_a_modern_case_follows_its_scheme_preset(monkeypatch):
+    """The same modern-scheme text under another preset is another case: a result or checkpoint
+    made under the old preset must not be taken for it (a verification run was reused so)."""
+    from sphcore import registry
+    text = case_text(scheme="modern")
+    before = case_sha256(parse_case(text))
+    assert before != hashlib.sha256(text.encode()).hexdigest()
+    changed = {**registry.SCHEME_PRESETS["modern"], "shifting": {"model": "fickian", "coefficient": 2.0}}
+    monkeypatch.setitem(registry.SCHEME_PRESETS, "modern", changed)
+    assert parse_case(text).shifting.coefficient == 2.0
+    assert case_sha256(parse_case(text)) != before
+
+
 def test_load_case_reads_file(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(case_text())
