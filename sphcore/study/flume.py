@@ -98,7 +98,12 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
     floor of ``physics.boundary_layers`` wall layers under the stream and its buffers, at rest or,
     with ``flume.floor: belt``, sliding at U as the towed tank's floor does in the body's frame
     (no boundary layer grows on it: the towed tank's water is at rest on its floor); the plate
-    a body at rest (its aft face the transom); the outflow's z range up to the walls' top. With
+    a body at rest (its aft face the transom), continued upstream over the inflow's buffer and
+    reserve by a lid of wall layers, so that the stream under the plate enters as a channel flow
+    (without the lid the top rows of the buffer had no neighbours above them, and the water
+    entered along the plate as a jet 14-28 % faster than the stream below it, which left the
+    Fr_T = 1.5 step dry where the towed box is wet: docs/verification.md, "The lid over the
+    inflow"); the outflow's z range up to the walls' top. With
     ``flume.damping_rate`` beta > 0 a damping zone (sphcore.damping) relaxes the stream to (U, 0)
     between the last gauge column (none) and the outflow line (beta), to absorb the wave train
     before the outflow. That is a trial: the relaxed stream stands at H, so the wave train sinks or
@@ -119,7 +124,8 @@ def case_sections(plan, spec: dict, box, body_name: str) -> dict:
                    "velocity": [round(plan.speed_m_per_s, 6), 0.0]}],
         "walls": [{"block": {"box": box(floor_x0, -layers * dx, floor_x1, 0.0),
                              **({"velocity": [round(plan.speed_m_per_s, 6), 0.0]}
-                                if spec["flume"].get("floor", "fixed") == "belt" else {})}}],
+                                if spec["flume"].get("floor", "fixed") == "belt" else {})}},
+                  {"block": {"box": box(floor_x0, edge, 0.0, edge + layers * dx)}}],
         "bodies": [{"name": body_name, "box": box(0.0, edge, x_t, plan.body_top_z_m),
                     "layers": layers, "trim_deg": 0.0, "motion": {"velocity": [0.0, 0.0]}}],
         "open_boundaries": [

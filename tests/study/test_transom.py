@@ -305,6 +305,11 @@ def test_flume_plan_geometry_on_whole_dx_and_the_towed_settling(quick):
         assert inlet.velocity[0] == pytest.approx(p.inflow_speed_m_per_s, abs=1e-6)
         assert outlet.kind == "outflow" and outlet.x == pytest.approx(p.outflow_x_m)
         assert outlet.level == pytest.approx(H)
+        # the lid over the inflow's buffer and reserve, at the plate's lower face
+        lid = yaml.safe_load(transom.case_yaml(p, spec))["walls"][1]["block"]["box"]
+        layers = spec["physics"]["boundary_layers"]
+        assert lid[0] == [pytest.approx(-inlet.layers * 2 * p.dx_m - layers * p.dx_m), pytest.approx(H - T)]
+        assert lid[1] == [0.0, pytest.approx(H - T + layers * p.dx_m)]
         body = case.bodies[0]
         assert body.motion.velocity == (0.0, 0.0) and body.aft_x == pytest.approx(p.x_transom0_m)
         assert body.box[0] == (0.0, pytest.approx(H - T)) and body.box[1][1] > H
