@@ -329,6 +329,8 @@ def _check_open_boundaries(case: Case) -> None:
             raise CaseError(f"{key}.velocity", f"u = {b.velocity[0]:g} m/s points out of the domain "
                             "(the flow enters an inflow in +x)", "give a positive u")
         region = buffer_region(b, dx)
+        if b.kind == "inflow" and b.level is not None and b.level > b.z[1] + slack:
+            _check_lid(case, key, b, region, slack)
         for what, box in _solids(case):
             if _overlap(_box_corners(region), _box_corners(box), slack):
                 raise CaseError(f"{key}.z", f"its buffer {_fmt(region)} overlaps {what}",
@@ -348,6 +350,25 @@ def _check_open_boundaries(case: Case) -> None:
                 raise CaseError(f"{body_key(k, b.name, 'open_boundaries')}.x", f"the outflow at x = {b.x:g} m "
                                 f"lies upstream of the inflow {body_key(j, inflow.name, 'open_boundaries')} at "
                                 f"x = {inflow.x:g} m (the flow is in +x)", "put outflows downstream of inflows")
+
+
+def _check_lid(case: Case, key: str, b: OpenBoundary, region: Box, slack: float) -> None:
+    """An inflow under a lid (level above z[1]) has wall layers on z[1] over its whole buffer and
+    reserve. Without them the buffer's top rows have no neighbours above, and the water enters
+    along the plate as a jet (+22 % in tests/core/physics/test_inflow_under_a_plate.py)."""
+    (x0, _), (x1, _) = region
+    spans = sorted((max(bx0, x0), min(bx1, x1)) for _, ((bx0, bz0), (bx1, _)) in _solids(case)
+                   if abs(bz0 - b.z[1]) <= slack and bx1 > x0 and bx0 < x1)
+    reach = x0
+    for lo, hi in spans:
+        if lo > reach + slack:
+            break
+        reach = max(reach, hi)
+    if reach < x1 - slack:
+        raise CaseError(f"{key}.level", f"{b.level:g} m above z[1] = {b.z[1]:g} m makes a stream under a lid, "
+                        f"but no wall lies on z = {b.z[1]:g} over its buffer and reserve x in "
+                        f"[{x0:g}, {x1:g}] (uncovered from x = {reach:g})",
+                        f"add a block from [{x0:g}, {b.z[1]:g}] up over the buffer, or give no level")
 
 
 def _fmt(box: Box) -> str:

@@ -47,12 +47,17 @@ def test_boundary_table_and_initial_buffers():
     assert np.allclose(np.unique(z), 0.01 + DX * np.arange(5))
     assert set(index[inflow]) == {0} and set(index[outflow]) == {1} and np.all(level == 0.1)
 
+# the stream under a lid: the inflow's level above its top row, wall layers on z[1] over its buffer
+# and reserve (x in [-0.12, 0])
+LIDDED = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [1.0, 0.0], layers: 3, level: 0.15}") \
+    .replace("  - block: {box: [[-0.2, -0.06], [0.6, 0.0]]}\n",
+             "  - block: {box: [[-0.2, -0.06], [0.6, 0.0]]}\n  - block: {box: [[-0.12, 0.1], [0.0, 0.16]]}\n")
+
 
 def test_inflow_under_a_lid_has_its_level_above_its_top_row():
     """An inflow `level` above z[1] (a stream under a plate): rows up to z[1], the hydrostatic
     density of the level, and a refill tops up the same rows."""
-    case = parse_case(STREAM.replace("velocity: [1.0, 0.0], layers: 3}",
-                                     "velocity: [1.0, 0.0], layers: 3, level: 0.15}"))
+    case = parse_case(LIDDED)
     assert O.boundary_table(case)[0, O.B_LEVEL] == 0.15
     sim = Simulation.from_case(case)
     inflow = sim.I[S.KIND] == S.INFLOW
@@ -284,3 +289,13 @@ def test_radiating_outflow_with_a_negative_mean_velocity_is_refused(refused):
     text = STREAM.replace("z: [0.0, 0.3], layers: 3}", "z: [0.0, 0.3], layers: 3, level: 0.1, "
                           "mean_velocity: -1.0}")
     refused(text, "open_boundaries[1] (outlet).mean_velocity", "points into the domain")
+
+
+@pytest.mark.parametrize("lid, uncovered", [(None, "-0.12"), ("[[-0.06, 0.1], [0.0, 0.16]]", "-0.12"),
+                                            ("[[-0.12, 0.1], [-0.02, 0.16]]", "-0.02"),
+                                            ("[[-0.12, 0.12], [0.0, 0.16]]", "-0.12")])
+def test_inflow_under_a_lid_without_a_whole_lid_is_refused(refused, lid, uncovered):
+    """No lid, one over part of the buffer and reserve, or one off z[1] (a gap of a dx)."""
+    text = LIDDED.replace("[[-0.12, 0.1], [0.0, 0.16]]", lid) if lid else \
+        LIDDED.replace("  - block: {box: [[-0.12, 0.1], [0.0, 0.16]]}\n", "")
+    refused(text, "open_boundaries[0] (inlet).level", f"uncovered from x = {uncovered}")

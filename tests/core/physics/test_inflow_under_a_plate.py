@@ -10,13 +10,15 @@ below it (a boundary layer could only slow it). That needs a lid of wall particl
 inflow's buffer and reserve: without it the buffer's top rows have no neighbours above them and
 the water enters along the plate as a jet (measured here: 1.59 against 1.31 m/s, +22 %; in the
 flume at Fr_T = 1.5, T/dx = 4, +14 to +28 %, which left the step dry where the towed box is wet:
-docs/verification.md, "The lid over the inflow").
+docs/verification.md, "The lid over the inflow"). So `sphcore check` refuses an inflow under a lid
+without one; the case without it is run here with that check switched off.
 """
 
 import h5py
 import numpy as np
 import pytest
 
+from sphcore.case import checks
 from sphcore.run import run_case
 
 DX, GAP, H, PLATE, L, U, G = 0.02, 0.2, 0.26, 0.6, 1.6, 1.0, 9.81
@@ -57,7 +59,10 @@ def row_speeds(path):
 
 
 @pytest.mark.parametrize("lid", [True, False])
-def test_the_stream_under_a_plate_enters_as_a_channel_flow_only_under_a_lid(make_case, tmp_path, lid):
+def test_the_stream_under_a_plate_enters_as_a_channel_flow_only_under_a_lid(make_case, tmp_path,
+                                                                           monkeypatch, lid):
+    if not lid:   # `sphcore check` refuses this case (checks._check_lid): run it anyway to show why
+        monkeypatch.setattr(checks, "_check_lid", lambda *args: None)
     path = tmp_path / "plate.h5"
     run_case(stream_under_a_plate(make_case, lid), path, progress=False)
     speeds = row_speeds(path)
