@@ -47,6 +47,7 @@ def test_boundary_table_and_initial_buffers():
     assert np.allclose(np.unique(z), 0.01 + DX * np.arange(5))
     assert set(index[inflow]) == {0} and set(index[outflow]) == {1} and np.all(level == 0.1)
 
+
 # the stream under a lid: the inflow's level above its top row, wall layers on z[1] over its buffer
 # and reserve (x in [-0.12, 0])
 LIDDED = STREAM.replace("velocity: [1.0, 0.0], layers: 3}", "velocity: [1.0, 0.0], layers: 3, level: 0.15}") \
