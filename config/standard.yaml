@@ -3,23 +3,36 @@
 # Same keys as config/config.yaml (see there for the reason of each); values that differ are
 # marked # standard. Writes under results/standard/. Plan and cost:
 #   .venv/bin/python -m sphcore.study.transom config/standard.yaml
+# The Fr_T cases run as the flume tier's (config/flume.yaml): Maki's backward-facing step with
+# the inflow's lid, the modern scheme unshifted. Towed, the box's bow separates at Fr_T >= 1.5
+# and its hull bottom is a cavity at >= 2 (README, "The set-ups against each other"); the towed
+# paper-scheme rows of this tier stay in docs/results/standard_metrics.csv.
 # Estimated cost at the planning rate (simulate.planning_rate x 2 threads = 9e5 particle-steps/s,
-# the plan's default): 34,786 s = 9.7 h on the 2 cores for 17 runs (5 + 5 cases, 4 coarser
-# grids, 3 still-water runs), the largest FrT0.50 at 10,160 s (5.6 h on its one thread). The
-# rate is the quick study's (its plan was 20 % above the CPU time measured there); not measured
-# at 50k-134k particles, nor this tier run end to end yet.
+# the plan's default): 35,511 s = 9.9 h on the 2 cores for 19 runs (6 + 5 cases, 4 coarser
+# grids, 4 still-water runs), the largest FrT3.00 at 12,823 s. The modern scheme ran the flume
+# at 1.2e6 particle-steps/s on one thread (FrT2.50 at T/dx 6), 2.6 times the planning rate.
 study: standard
 gravity_m_per_s2: 9.81
+setup: flume           # standard: the Fr_T cases in the flume (Fr_L and still-water runs towed)
+flume:                 # as config/flume.yaml (see there for the reason of each)
+  plate_over_draft: 10
+  outflow_wavelengths: 1
+  buffer_layers: 4
+  outflow: fixed
+  precursor_draft_over_dx: 0
+  precursor_periods: 1
+  warm_depth: settled
+  floor: fixed
 
 resolution:
   # T/dx for the draft sweep; cost grows as (T/dx)^3 and as Fr_T^6 at fixed T/dx.
-  # standard: T/dx = 8 (the draft on 8 particles), 60k-134k particles a case; the sweep stops at
-  # Fr_T = 2.5 (fr_t.froude): Fr_T = 3.0 and 3.5 (253k and 452k particles) would bring the
-  # estimate to 119,113 s = 33 h
+  # standard: T/dx = 8 (the draft on 8 particles), 34k-155k particles a case in the flume; the
+  # sweep stops at Fr_T = 3.0 (fr_t.froude): 3.5 (279k particles) would bring the estimate to
+  # 64,713 s = 18 h
   fr_t_draft_over_dx: 8.0
-  # standard: T_T/dx = 4, the finest that fits the 10 h with the sweep and the ladder (15k
-  # particles, ~400 s each; T_T/dx = 5 brings the estimate to 36,767 s = 10.2 h)
-  fr_l_draft_over_dx: 4.0
+  # standard: T_T/dx = 5, the finest that fits the 10 h with the sweep and the ladder (23k
+  # particles, 474-675 s each; T_T/dx = 6 brings the estimate to 37,779 s = 10.5 h)
+  fr_l_draft_over_dx: 5.0
 
 body:
   length_m: 1.0        # the paper's 1 m rectangle (section 6)
@@ -35,6 +48,8 @@ physics:               # the paper's model (sections 3-4); names as in the sphco
   density_filter: {model: mls, every: 30}                            # MLS (Eq. 12-13)
   density_diffusion: {model: none}
   boundary_layers: 3   # wall and body layers: a full 2h kernel support at h = 1.3 dx
+  scheme: modern       # standard: the flume tier's scheme (its preset replaces kernel, h, ...)
+  shifting: {model: none} # standard: unshifted (the shift lifts the wake; docs/verification.md)
 
 probes:
   spacing_over_dx: 1.5      # surface columns every 1.5 dx (the gauge resolves ~dx anyway)
@@ -75,7 +90,7 @@ uncertainty:                # error bars of Figs. 3 and 5 (sphcore.study.uncerta
   level: 0.95
 
 fr_t:                       # the draft-Froude sweep (paper section 6)
-  froude: [0.5, 1.0, 1.5, 2.0, 2.5] # standard: to 2.5 (3.0 and 3.5 do not fit, see resolution)
+  froude: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0] # standard: to 3.0 (3.5 does not fit, see resolution)
   draft_m: 0.05             # T/L = 0.05 for the 1 m body; results scale with T (Maki's step
                             # height is not in the public data)
   max_depth_froude: 0.7     # U/sqrt(gH) <= 0.7: a wave train exists (Fr_H < 1) and is 5% off
@@ -147,7 +162,7 @@ figures:
 simulate:
   threads: 1        # two single-threaded jobs at once on 2 cores: small cases scale better
                     # on one thread each than one case on two
-  mem_mb: 3000      # standard: <= 135k particles a case
+  mem_mb: 3000      # standard: <= 160k particles a case
   planning_rate: 450000  # particle-steps/s per thread, for the SLURM runtime of each case
   runtime_safety_factor: 3.0
   min_runtime_min: 10
