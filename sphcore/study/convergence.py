@@ -39,8 +39,8 @@ def convergence_ratio(f1: float, f2: float, f3: float) -> float:
 
 
 def convergence_type(f1: float, f2: float, f3: float) -> str:
-    """'monotone' (0 < R < 1), 'oscillatory' (R < 0), 'divergent' (R >= 1), 'converged' (f1 = f2
-    = f3), 'undefined' (a NaN value or f2 == f1 alone)."""
+    """'monotone' (0 < R < 1), 'oscillatory' (R < 0), 'divergent' (R >= 1, or f3 == f2 != f1),
+    'converged' (f1 = f2 = f3), 'undefined' (a NaN value or f2 == f1 alone)."""
     if not all(math.isfinite(v) for v in (f1, f2, f3)):
         return "undefined"
     if f1 == f2 == f3:
@@ -50,6 +50,8 @@ def convergence_type(f1: float, f2: float, f3: float) -> str:
         return "undefined"
     if math.isnan(R):
         return "undefined"
+    if math.isinf(R):
+        return "divergent"        # the two coarse grids agree and the fine one moves away
     if R < 0.0:
         return "oscillatory"
     if R < 1.0:

@@ -31,6 +31,10 @@ def test_oscillatory_divergent_and_flat_are_not_extrapolated():
     assert convergence_type(1.0, 1.0, 1.0) == "converged"
     assert gci(1.0, 1.0, 1.0, 2.0)["gci_fine"] == 0.0
     assert convergence_type(1.0, 1.0, 1.2) == "undefined"
+    # the two coarse grids agree and the fine one differs (the flume's Fr_T = 2.5 wavelength on
+    # T/dx = 8, 4, 2: 1.9875, 1.95, 1.95 m): R = -inf, a change that grew from zero
+    flat = gci(1.9875, 1.95, 1.95, 2.0)
+    assert flat["type"] == "divergent" and math.isnan(flat["gci_fine"]) and math.isnan(flat["p"])
     assert math.isnan(observed_order(1.0, float("nan"), 1.2, 2.0))
 
 
