@@ -294,7 +294,8 @@ def case_metrics(plan, profile, force, run: dict, analysis: dict, floor_m: float
         "x_transom0_m": plan.x_transom0_m,
         "particles": particle_count(run),
         "fluid_particles": int(run["n_fluid"]), "steps": int(run["steps"]),
-        "wall_time_s": float(run["wall_time_s"]), "threads": int(run["threads"]),
+        "wall_time_s": float(run["wall_time_s"]),
+        "threads": int(run["threads"]) if "threads" in run else None,   # none in a partial result
         "window_start_s": plan.window_start_s, "window_end_s": plan.end_s,
         "window_samples": int(run["window_samples"]), "window_T_over_U": plan.window_T_over_U,
         "reflection_arrival_s": plan.reflection_arrival_s,

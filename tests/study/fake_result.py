@@ -56,7 +56,9 @@ def write_fake_result(path, case_text: str, *, wavelength=None, amplitude=0.0, p
                   "packages": json.dumps({}), "units": json.dumps({}), "complete": True,
                   "n_fluid": 1000, "n_wall": 100, "n_body": 50, "h": 1.3 * case["dx"],
                   "c0": 10.0, "dx": case["dx"], "steps": steps, "wall_time_s": wall_time_s,
-                  "threads": threads, "mls_fallbacks": 0})
+                  "mls_fallbacks": 0})
+        if threads is not None:        # None: as `sphcore partial` writes it, without threads
+            m["threads"] = threads
         dg = f.create_group("diagnostics")
         for name in ("t", "dt", "kinetic_energy", "mass", "max_speed", "max_density_error"):
             dg[name] = t if name == "t" else np.ones_like(t)

@@ -55,6 +55,16 @@ def test_rows_are_the_metrics_of_each_window(run):
     assert np.isfinite(table.drift_over_se_max).all()
 
 
+def test_a_partial_result_without_threads_is_read(run):
+    """`sphcore partial` writes no `threads` (docs/interfaces.md): its windows are read all the same."""
+    tmp, plan, config = run
+    write_fake_result(tmp / "p.h5", (tmp / "c.yaml").read_text(), wavelength=1.2,
+                      amplitude=0.004, period=plan.window_s / 4, threads=None)
+    table = windows.window_rows(tmp / "p.h5", plan, config["analysis"],
+                                [(plan.window_start_s, plan.end_s)])
+    assert table.threads.isna().all() and np.isfinite(table.max_rms).all()
+
+
 def test_cli_prints_and_writes_rows_and_refuses_bad_windows(run, capsys):
     tmp, plan, _ = run
     args = [str(tmp / "r.h5"), str(tmp / "c.plan.json"), str(ROOT / "config/smoke.yaml")]
