@@ -9,8 +9,9 @@
 # paper-scheme rows of this tier stay in docs/results/standard_metrics.csv.
 # Estimated cost at the planning rate (simulate.planning_rate x 2 threads = 9e5 particle-steps/s,
 # the plan's default): 35,511 s = 9.9 h on the 2 cores for 19 runs (6 + 5 cases, 4 coarser
-# grids, 4 still-water runs), the largest FrT3.00 at 12,823 s. The modern scheme ran the flume
-# at 1.2e6 particle-steps/s on one thread (FrT2.50 at T/dx 6), 2.6 times the planning rate.
+# grids, 4 still-water runs), the largest FrT3.00 at 12,823 s. Measured on 2026-12-25 (all but
+# FrT0.50 and FrT3.00, 1 thread a case): the flume cases ran at 1.2-1.5e6 particle-steps/s, 2.6-3.3
+# times the planning rate (FrT2.50: 2,994 s against the plan's 9,541 s on its one thread).
 study: standard
 gravity_m_per_s2: 9.81
 setup: flume           # standard: the Fr_T cases in the flume (Fr_L and still-water runs towed)
@@ -31,7 +32,8 @@ resolution:
   # 64,713 s = 18 h
   fr_t_draft_over_dx: 8.0
   # standard: T_T/dx = 5, the finest that fits the 10 h with the sweep and the ladder (23k
-  # particles, 474-675 s each; T_T/dx = 6 brings the estimate to 37,779 s = 10.5 h)
+  # particles, planned 474-675 s each, measured 258-358 s; T_T/dx = 6 brings the estimate to
+  # 37,779 s = 10.5 h)
   fr_l_draft_over_dx: 5.0
 
 body:
