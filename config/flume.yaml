@@ -7,7 +7,7 @@ study: flume           # flume: results/flume/
 gravity_m_per_s2: 9.81
 # towed: the Fr_T bodies towed through a still tank (the paper's set-up, the default); flume:
 # Maki's backward-facing step, the water flowing past the fixed body between an inflow and an
-# outflow (sphcore.study.flume; docs/design.md section 3). Fr_L and still-water runs: towed.
+# outflow (sphcore.study.flume; docs/design.md section 3). Fr_L cases: fr_l.setup; still water: towed.
 setup: flume           # flume
 flume:                 # the flume's geometry (also read by the plan's cost table of both set-ups)
   plate_over_draft: 10 # plate (hull bottom) from the inflow to the transom: 10 T

@@ -8,13 +8,13 @@
 # and its hull bottom is a cavity at >= 2 (README, "The set-ups against each other"); the towed
 # paper-scheme rows of this tier stay in docs/results/standard_metrics.csv.
 # Estimated cost at the planning rate (simulate.planning_rate x 2 threads = 9e5 particle-steps/s,
-# the plan's default): 35,511 s = 9.9 h on the 2 cores for 19 runs (6 + 5 cases, 4 coarser
+# the plan's default): 35,155 s = 9.8 h on the 2 cores for 19 runs (6 + 5 cases, 4 coarser
 # grids, 4 still-water runs), the largest FrT3.00 at 12,823 s. Measured on 2026-12-25 (all but
 # FrT0.50 and FrT3.00, 1 thread a case): the flume cases ran at 1.2-1.5e6 particle-steps/s, 2.6-3.3
 # times the planning rate (FrT2.50: 2,994 s against the plan's 9,541 s on its one thread).
 study: standard
 gravity_m_per_s2: 9.81
-setup: flume           # standard: the Fr_T cases in the flume (Fr_L and still-water runs towed)
+setup: flume           # standard: the Fr_T cases in the flume (the Fr_L cases too: fr_l.setup; still water towed)
 flume:                 # as config/flume.yaml (see there for the reason of each)
   plate_over_draft: 10
   outflow_wavelengths: 1
@@ -31,10 +31,10 @@ resolution:
   # sweep stops at Fr_T = 3.0 (fr_t.froude): 3.5 (279k particles) would bring the estimate to
   # 64,713 s = 18 h
   fr_t_draft_over_dx: 8.0
-  # standard: T_T/dx = 5, the finest that fits the 10 h with the sweep and the ladder (23k
-  # particles, planned 474-675 s each, measured 258-358 s; T_T/dx = 6 brings the estimate to
-  # 37,779 s = 10.5 h)
-  fr_l_draft_over_dx: 5.0
+  # standard: T_T/dx = 6, the finest that fits the 10 h with the sweep and the ladder now that the
+  # Fr_L cases are flumes (fr_l.setup; 14-19k particles; estimate 35,155 s for the tier, T_T/dx = 7
+  # brings it to 36,782 s = 10.2 h)
+  fr_l_draft_over_dx: 6.0
 
 body:
   length_m: 1.0        # the paper's 1 m rectangle (section 6)
@@ -120,6 +120,11 @@ fr_t:                       # the draft-Froude sweep (paper section 6)
 
 fr_l:                       # the length-Froude cases (paper section 7)
   froude: [1.0, 1.75, 2.85] # U = 3.1, 5.5, 8.9 m/s
+  setup: flume              # standard: the planing bottom entering from the inflow (sphcore.study.flume):
+                            # towed in this supercritical tank the body throws ahead the flux U T it
+                            # displaces (a bow jet); under the flume's closed bow that flux passes
+                            # under the transom (README, "What is derived, and from what")
+  outflow_over_depth: 1.0   # flume: the outflow 1 H beyond the last gauge column (nothing travels upstream)
   transom_draft_m: 0.05     # T_T; the trim pivots about the transom's lower edge
   trim_deg: 4.0             # constant trim: wetted keel length T_T / sin(4 deg) = 0.72 m
   depth_m: 0.35             # shallow-ish: U/sqrt(gH) = 1.7-4.8 (a steady wave train would need

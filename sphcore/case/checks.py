@@ -352,12 +352,22 @@ def _check_open_boundaries(case: Case) -> None:
                                 f"x = {inflow.x:g} m (the flow is in +x)", "put outflows downstream of inflows")
 
 
+def _lids(case: Case):
+    """Boxes that can close an inflow's top: every wall layer and block, and every body at rest,
+    untrimmed and without a rake (a force probe on such a body measures what the lid carries)."""
+    yield from (box for _, box in _solids(case))
+    for body in case.bodies:
+        if body.motion.velocity == (0.0, 0.0) and body.trim_deg == 0.0 and body.bow_rake is None:
+            yield body.box
+
+
 def _check_lid(case: Case, key: str, b: OpenBoundary, region: Box, slack: float) -> None:
-    """An inflow under a lid (level above z[1]) has wall layers on z[1] over its whole buffer and
-    reserve. Without them the buffer's top rows have no neighbours above, and the water enters
-    along the plate as a jet (+22 % in tests/core/physics/test_inflow_under_a_plate.py)."""
+    """An inflow under a lid (level above z[1]) has wall layers (or a body at rest, :func:`_lids`)
+    on z[1] over its whole buffer and reserve. Without them the buffer's top rows have no
+    neighbours above, and the water enters along the plate as a jet (+22 % in
+    tests/core/physics/test_inflow_under_a_plate.py)."""
     (x0, _), (x1, _) = region
-    spans = sorted((max(bx0, x0), min(bx1, x1)) for _, ((bx0, bz0), (bx1, _)) in _solids(case)
+    spans = sorted((max(bx0, x0), min(bx1, x1)) for (bx0, bz0), (bx1, _) in _lids(case)
                    if abs(bz0 - b.z[1]) <= slack and bx1 > x0 and bx0 < x1)
     reach = x0
     for lo, hi in spans:

@@ -23,10 +23,15 @@ def free_surface_length(plan) -> float:
 def fluid_balance(plan, run: dict) -> dict:
     """The fluid's mass change from t = 0 to the window's end and over the window (fractions of
     its mass at t = 0), and the mean level change dm / (rho0 L_s) from t = 0 to the window's end
-    in units of T; ``run`` a run.json (sphcore.study.surface: rho0, fluid_mass_kg_per_m)."""
+    in units of T; ``run`` a run.json (sphcore.study.surface: rho0, fluid_mass_kg_per_m).
+
+    The Fr_L flume's stream has no still level to keep: it starts at the transom's edge, a guess
+    that the settling corrects (its supercritical stream leaves the edge thinner), so its level
+    change counts over the window only."""
     m = run["fluid_mass_kg_per_m"]
     m0, start, end = m["start"], m["window_start"], m["window_end"]
-    level = (end - m0) / (run["rho0"] * free_surface_length(plan))
+    ref = start if plan.setup == "flume" and plan.family == "fr_l" else m0
+    level = (end - ref) / (run["rho0"] * free_surface_length(plan))
     return {"fluid_mass_change_run": end / m0 - 1.0,
             "fluid_mass_change_window": (end - start) / m0,
             "mean_level_change_over_T": level / plan.draft_m}

@@ -241,6 +241,21 @@ def _check_cross_keys(config: dict) -> None:
         if len(set(names)) != len(names):
             raise ConfigError(f"{section}.froude", "two Froude numbers give the same case name "
                               "(they agree to 2 decimals)")
+    if config["fr_l"].get("setup") == "flume":
+        sweep = config.get("trim_sweep") or {}
+        for key, trims in (("fr_l.trim_deg", [config["fr_l"]["trim_deg"]]),
+                           ("trim_sweep.trim_deg", sweep.get("trim_deg", []))):
+            if any(t <= 0.0 for t in trims):
+                raise ConfigError(key, "the Fr_L flume's bottom rises from the transom to the inflow: "
+                                  "every trim must be > 0 deg (or set fr_l.setup: towed)")
+        depth = config["fr_l"]["depth_m"]
+        slowest = min(config["fr_l"]["froude"] + ([sweep["froude_l"]] if sweep else []))
+        fr_h = slowest * math.sqrt(config["body"]["length_m"] / depth)
+        if fr_h <= 1.0:
+            raise ConfigError("fr_l.depth_m", f"Fr_L {slowest:g} in {depth:g} m of water is a subcritical "
+                              f"stream (U / sqrt(g H) = {fr_h:.2f}), and the Fr_L flume's outflow imposes "
+                              "nothing, which needs a supercritical one: use a depth below "
+                              f"{slowest**2 * config['body']['length_m']:.3g} m or fr_l.setup: towed")
     cases = study_cases(config)
     snap = config["figures"]["snapshot_case"]
     if fr_l_name(snap["froude_l"], snap["trim_deg"]) not in cases:

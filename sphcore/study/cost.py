@@ -181,7 +181,7 @@ def main(argv=None):
           f"largest case {table.cost_s.max():.0f} s")
     both = setup_table(config, args.rate)
     print(f"\nthe Fr_T cases in both set-ups (the study runs setup: {config['setup']}; same T/dx, "
-          "settled wake length and window; Fr_L and still-water runs are towed in both; "
+          "settled wake length and window; still-water runs towed in both, Fr_L cases as fr_l.setup; "
           "flume_over_towed_one_period: both windows at least one start-up transient period, "
           "the window a stationary mean needs):")
     with pd.option_context("display.width", 250, "display.max_columns", 30):

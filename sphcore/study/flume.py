@@ -22,13 +22,27 @@ one condition from downstream).
   body; a long wave reflected by the outflow reaches the transom at
   D / (sqrt(g H) + U) + D / (sqrt(g H) - U), D the transom-outflow distance
   (:func:`reflection_arrival`), which the outflow's distance keeps after the window.
+
+The flume of a Fr_L case (config ``fr_l.setup: flume``) is the trimmed planing bottom entering
+from the inflow, as the step's plate does for Fr_T: the towed stream (U over the depth H) enters
+under a lid at the still-water line and meets the bottom where it leaves the inflow, at the spray
+root, and the bottom descends at the trim angle tau over its wetted length T / tan(tau) to the
+transom's edge T below still water (:func:`planing_layout`, :func:`planing_sections`). Towed in
+the Fr_L tank (U / sqrt(g H) = 1.7-4.8) the body throws ahead about the whole flux U T it
+displaces, since no wave carries it back behind the transom (docs/verification.md, "The Fr_L
+cases' bow spray"); under the closed bow of the flume that flux passes under the transom: the
+stream leaves the edge at u_T = U z_in / (H - T) over the depth H - T, and the bottom carries
+the pressure that turns it, p = rho (u_T^2 - U^2) / 2 - rho g (z_in - (H - T)) at the bow by
+Bernoulli (:func:`planing_inflow_level`). The stream behind is supercritical, so the outflow
+imposes nothing (velocity and density extrapolated, sphcore.openbc) and lies
+``fr_l.outflow_over_depth`` H beyond the last gauge column.
 """
 
 from __future__ import annotations
 
 import math
 
-INLET, OUTLET = "inlet", "outlet"
+INLET, OUTLET, LID = "inlet", "outlet", "lid"
 
 
 def inflow_speed(speed: float, depth: float, draft: float) -> float:
@@ -89,6 +103,80 @@ def layout(flume: dict, draft: float, probe_end: float, wavelength: float, end: 
 def radiating(flume: dict) -> bool:
     """Whether the outflow radiates long waves (``flume.outflow: radiating``; sphcore.openbc)."""
     return flume.get("outflow", "fixed") == "radiating"
+
+
+def planing_layout(draft: float, trim_deg: float, dx: float, whole) -> tuple:
+    """(transom x, rake length, inflow top z above the transom's edge) [m] of the Fr_L flume,
+    the inflow at x = 0: the wetted length T / tan(tau) rounded to whole dx (``whole``) puts the
+    transom; the bottom rises at tau from the edge over that length less dx / 2 (the rake of
+    sphcore's body must be shorter than its box: the last half dx at the transom is flat) and
+    meets the inflow's top within dx tan(tau) / 2 of the still-water line."""
+    if not trim_deg > 0.0:
+        raise ValueError(f"the Fr_L flume needs a bow-up trim, got {trim_deg:g} deg")
+    tan = math.tan(math.radians(trim_deg))
+    x_t = whole(draft / tan)
+    rake = x_t - 0.5 * dx
+    return x_t, rake, rake * tan
+
+
+def planing_exit_speed(speed: float, inflow_top: float, edge: float) -> float:
+    """u_T = U z_in / z_T: the inflow's flux U z_in leaving under the transom's edge z_T (the
+    depth of the stream behind it)."""
+    return speed * inflow_top / edge
+
+
+def planing_inflow_level(speed: float, inflow_top: float, edge: float, g: float) -> float:
+    """z_s = z_T + (u_T^2 - U^2) / (2 g): the level of the inflow's hydrostatic density, so that
+    its top row at z_in holds p = rho g (z_s - z_in), Bernoulli's pressure at the bow for the
+    steady inviscid stream that leaves the edge z_T at u_T (:func:`planing_exit_speed`) with the
+    atmosphere's pressure; at least z_in (no suction at the bow)."""
+    u_t = planing_exit_speed(speed, inflow_top, edge)
+    return max(edge + (u_t**2 - speed**2) / (2.0 * g), inflow_top)
+
+
+def planing_sections(plan, spec: dict, box, body_name: str) -> dict:
+    """The fluid, walls, bodies and open_boundaries of the Fr_L flume (module docstring).
+
+    Fluid under the bottom at U and behind the transom at u_T up to the edge (the stream that
+    leaves it), both hydrostatic at t = 0; the floor as in :func:`case_sections`; the body a box
+    at rest from the inflow line to the transom whose bottom is a bow rake (sphcore's
+    ``bow_rake``) at the trim angle over its whole length but the last half dx; the outflow with
+    no level (a supercritical stream: nothing imposed from downstream).
+
+    The lid on the inflow's top over its buffer and reserve is a second body at rest (``LID``),
+    so that a force probe measures it: where the lid meets the bottom at the bow, the particles
+    of each carry an x-force of the other's share of the pressure there (the kernel of the bow's
+    particles reaches the water under the lid). The lid's horizontal face carries no x-force of
+    its own, so the study counts the lid's x-force into the body's drag
+    (sphcore.study.surface.read_result), and not its lift (the buffer's pressure). Measured at
+    Fr_L = 1.0: -13 N/m on the lid at T_T/dx = 5 against a body drag of 207 N/m
+    (docs/verification.md, "The planing bottom from the inflow")."""
+    dx, layers = plan.dx_m, int(spec["physics"]["boundary_layers"])
+    obc = int(spec["flume"]["buffer_layers"])
+    x_t, x_out, edge = plan.x_transom0_m, plan.outflow_x_m, plan.transom_z_m
+    top = round(plan.inflow_top_z_m, 6)
+    floor_x0, floor_x1 = -(2 * obc + layers) * dx, x_out + (obc + layers) * dx
+    u, u_t = round(plan.speed_m_per_s, 6), round(planing_exit_speed(plan.speed_m_per_s, plan.inflow_top_z_m, edge), 6)
+    floor = {"box": box(floor_x0, -layers * dx, floor_x1, 0.0)}
+    if spec["flume"].get("floor", "fixed") == "belt":
+        floor["velocity"] = [u, 0.0]
+    return {
+        "fluid": [{"box": box(0.0, 0.0, x_t, plan.still_water_z_m), "velocity": [u, 0.0]},
+                  {"box": box(x_t, 0.0, x_out, edge), "velocity": [u_t, 0.0]}],
+        "walls": [{"block": floor}],
+        "bodies": [{"name": body_name, "box": box(0.0, edge, x_t, plan.body_top_z_m),
+                    "layers": layers, "trim_deg": 0.0,
+                    "bow_rake": {"angle_deg": round(plan.trim_deg, 6),
+                                 "length": round(x_t - 0.5 * dx, 6)},
+                    "motion": {"velocity": [0.0, 0.0]}},
+                   {"name": LID, "box": box(floor_x0, top, 0.0, top + layers * dx),
+                    "layers": layers, "motion": {"velocity": [0.0, 0.0]}}],
+        "open_boundaries": [
+            {"name": INLET, "kind": "inflow", "x": 0.0, "z": [0.0, top], "velocity": [u, 0.0],
+             "layers": obc, "level": round(plan.inflow_level_z_m, 6)},
+            {"name": OUTLET, "kind": "outflow", "x": round(x_out, 6),
+             "z": [0.0, round(plan.wall_top_z_m, 6)], "layers": obc}],
+    }
 
 
 def case_sections(plan, spec: dict, box, body_name: str) -> dict:

@@ -33,7 +33,7 @@ import yaml
 from sphcore.io import open_result
 from sphcore.registry import PARTICLE_KIND
 from sphcore.study import metrics, stationarity
-from sphcore.study.transom import FORCE_PROBE, SURFACE_PROBE, CasePlan
+from sphcore.study.transom import FORCE_PROBE, LID_FORCE_PROBE, SURFACE_PROBE, CasePlan
 
 OUTPUTS = ("mean_profile", "timeseries", "profiles", "force", "snapshot", "run")
 BODY, FLUID = PARTICLE_KIND.code("body"), PARTICLE_KIND.code("fluid")
@@ -52,15 +52,18 @@ def _attr(v):
 
 
 def read_result(path) -> dict:
-    """The parts of a result file the study uses, as numpy arrays and plain values."""
+    """The parts of a result file the study uses, as numpy arrays and plain values. ``fx`` is
+    the body's x-force plus, in the Fr_L flume, its lid's (the bow's junction force each carries
+    of the other: sphcore.study.flume.planing_sections); ``fz`` the body's alone."""
     with open_result(path) as f:
         meta = {k: _attr(v) for k, v in f["meta"].attrs.items() if k != "case_yaml"}
         wake, drag = f["probes"][SURFACE_PROBE], f["probes"][FORCE_PROBE]
+        lid_fx = f["probes"][LID_FORCE_PROBE]["fx"][:] if LID_FORCE_PROBE in f["probes"] else 0.0
         out = {
             "meta": meta,
             "t": wake["t"][:], "xi": wake["x"][:], "x_abs": wake["x_abs"][:],
             "z": wake["z_surface"][:],
-            "force_t": drag["t"][:], "fx": drag["fx"][:], "fz": drag["fz"][:],
+            "force_t": drag["t"][:], "fx": drag["fx"][:] + lid_fx, "fz": drag["fz"][:],
             "snapshot_times": {name: float(g.attrs["t"]) for name, g in f["snapshots"].items()},
             "rho0": float(yaml.safe_load(_attr(f["meta"].attrs["case_yaml"]))["rho0"]),
             "mass_t": f["diagnostics"]["t"][:], "mass": f["diagnostics"]["mass"][:],

@@ -23,8 +23,10 @@ workflow/schemas/config.schema.yaml) and the physics of the transom wave (docs/d
 
 With ``setup: flume`` (config; ``towed`` is the default) the Fr_T cases are flumes instead: the
 water flows past the fixed body, a backward-facing step between an inflow and an outflow
-(:mod:`sphcore.study.flume`), with the same speed, depth, probes, settling and window; the Fr_L
-cases and the still-water runs stay towed.
+(:mod:`sphcore.study.flume`), with the same speed, depth, probes, settling and window. With
+``fr_l.setup: flume`` the Fr_L cases are flumes too: the planing bottom entering from the
+inflow, its bow closed (:func:`sphcore.study.flume.planing_layout`). The still-water runs stay
+towed.
 
 A still-water run per resolution (:func:`still_cases`) carries the same gauge through a tank
 without a wake: the noise floor of the metrics. The case written is a sphcore case file
@@ -55,6 +57,7 @@ from .waves import (deep_water_wavelength, depth_for_depth_froude, depth_froude,
 BODY_NAME = "hull"
 SURFACE_PROBE = "wake"
 FORCE_PROBE = "drag"
+LID_FORCE_PROBE = "lid_drag"   # Fr_L flume: the lid at the bow (sphcore.study.flume.planing_sections)
 
 
 def _dx(spec: dict) -> float:
@@ -78,15 +81,18 @@ def study_cases(config: dict) -> dict[str, dict]:
         spec = {**common, "family": "fr_t", "froude": float(fr), "trim_deg": 0.0,
                 "draft_over_dx": res["fr_t_draft_over_dx"], "family_config": frt}
         cases[fr_t_name(fr)] = flume_spec(spec, config) if config.get("setup") == "flume" else spec
-    frl = {k: v for k, v in config["fr_l"].items() if k not in ("froude", "trim_deg")}
+    frl_flume = config["fr_l"].get("setup", "towed") == "flume"
+    # the towed spec holds no flume-only key (its Snakemake params do not change with them)
+    frl = {k: v for k, v in config["fr_l"].items()
+           if k not in ("froude", "trim_deg", "setup") + (() if frl_flume else ("outflow_over_depth",))}
     pairs = [(fr, config["fr_l"]["trim_deg"]) for fr in config["fr_l"]["froude"]]
     sweep = config.get("trim_sweep")
     if sweep:
         pairs += [(sweep["froude_l"], t) for t in sweep["trim_deg"]]
     for fr, trim in pairs:
-        cases.setdefault(fr_l_name(fr, trim), {
-            **common, "family": "fr_l", "froude": float(fr), "trim_deg": float(trim),
-            "draft_over_dx": res["fr_l_draft_over_dx"], "family_config": frl})
+        spec = {**common, "family": "fr_l", "froude": float(fr), "trim_deg": float(trim),
+                "draft_over_dx": res["fr_l_draft_over_dx"], "family_config": frl}
+        cases.setdefault(fr_l_name(fr, trim), flume_spec(spec, config) if frl_flume else spec)
     for spec in cases.values():
         spec["still_case"] = still_name(_dx(spec))
     return cases
@@ -166,6 +172,7 @@ class CasePlan:
     inflow_speed_m_per_s: float = math.nan   # flume: U_in under the plate (inflow at x = 0)
     inflow_level_z_m: float = math.nan       # flume: the inflow's hydrostatic level z_s
     outflow_x_m: float = math.nan            # flume: the outflow line (level: still water)
+    inflow_top_z_m: float = math.nan         # Fr_L flume: the inflow's top, the bottom at the bow
 
     @property
     def window_s(self) -> float:
@@ -249,13 +256,32 @@ def plan_case(spec: dict) -> CasePlan:
     probe_xi = _probe_columns(probes["first_xi_over_dx"] * dx, probe_len,
                               probes["spacing_over_dx"] * dx)
 
-    if flume:   # the body at rest from the inflow (x = 0) to the transom, the stream past it
+    froude_length, fastest = body_l, speed
+    if flume and family == "fr_l":   # the planing bottom from the inflow (x = 0) to the transom
+        from sphcore.study import flume as F
+
+        x_t, _, rise = F.planing_layout(draft, float(spec["trim_deg"]), dx,
+                                        lambda v: whole_dx(v, dx))
+        top, edge_z = depth - draft + rise, depth - draft
+        x_out = x_t + whole_dx(probe_xi[-1] + fam.get("outflow_over_depth", 1.0) * depth, dx,
+                               up=True)
+        body_l, tank_length, x_transom0, bow_x0, travel = x_t, x_out, x_t, 0.0, 0.0
+        fastest = F.planing_exit_speed(speed, top, edge_z)
+        # the start's depth error leaves the gauge on the exit stream's slower characteristic
+        slow = fastest - math.sqrt(g * edge_z)
+        window_start = max(window_start, fam["settle_probe_lengths"] * probe_xi[-1] / slow)
+        end = window_start + window_travel / speed
+        flume_keys = {"setup": "flume", "inflow_speed_m_per_s": speed, "outflow_x_m": x_out,
+                      "inflow_level_z_m": F.planing_inflow_level(speed, top, edge_z, g),
+                      "inflow_top_z_m": top}
+        arrival = math.inf   # U > sqrt(g H): no long wave travels back from the outflow
+    elif flume:   # the body at rest from the inflow (x = 0) to the transom, the stream past it
         from sphcore.study import flume as F
 
         body_l, x_out = F.layout(spec["flume"], draft, probe_xi[-1], wavelength, end, speed,
                                  depth, g, lambda v: whole_dx(v, dx, up=True))
         tank_length, x_transom0, bow_x0, travel = x_out, body_l, 0.0, 0.0
-        u_in = F.inflow_speed(speed, depth, draft)
+        u_in = fastest = F.inflow_speed(speed, depth, draft)
         flume_keys = {"setup": "flume", "inflow_speed_m_per_s": u_in, "outflow_x_m": x_out,
                       "inflow_level_z_m": F.inflow_level(speed, u_in, depth, draft, g)}
         arrival = F.outflow_reflection(spec["flume"], x_out - x_transom0, speed, depth, g)
@@ -284,12 +310,12 @@ def plan_case(spec: dict) -> CasePlan:
     probe_z = (round(still - fam["probe_below_over_draft"] * draft, 6),
                round(still + fam["probe_above_over_draft"] * draft, 6))
     window = end - window_start
-    c0 = phys["coef_sound"] * max(math.sqrt(g * depth), flume_keys.get("inflow_speed_m_per_s",
-                                                                        speed))
+    c0 = phys["coef_sound"] * max(math.sqrt(g * depth), fastest)
     name = case_name(family, froude, spec["trim_deg"], dx)
     return CasePlan(
         name=name, family=family, froude_t=speed / math.sqrt(g * draft),
-        froude_l=speed / math.sqrt(g * body_l), speed_m_per_s=speed, draft_m=draft,
+        froude_l=speed / math.sqrt(g * (froude_length if family == "fr_l" else body_l)),
+        speed_m_per_s=speed, draft_m=draft,
         draft_nominal_m=nominal, trim_deg=float(spec["trim_deg"]), body_length_m=body_l,
         dx_m=dx, h_m=h, draft_over_dx=float(spec["draft_over_dx"]), depth_m=depth,
         depth_froude=fr_h, wavelength_m=wavelength, deep_wavelength_m=lam_deep,
@@ -322,9 +348,10 @@ def case_document(plan: CasePlan, spec: dict) -> dict:
     layers = int(phys["boundary_layers"])
     x_aft, x_bow = plan.x_transom0_m, plan.x_transom0_m - plan.body_length_m
     if plan.setup == "flume":
-        from sphcore.study.flume import case_sections
+        from sphcore.study.flume import case_sections, planing_sections
 
-        geometry = case_sections(plan, spec, _box, BODY_NAME)
+        sections = planing_sections if plan.family == "fr_l" else case_sections
+        geometry = sections(plan, spec, _box, BODY_NAME)
     else:
         geometry = {
             "fluid": [{"box": _box(0.0, 0.0, plan.tank_length_m, plan.still_water_z_m)}],
@@ -338,6 +365,8 @@ def case_document(plan: CasePlan, spec: dict) -> dict:
     probes = [{"name": SURFACE_PROBE, "kind": "surface", "frame": BODY_NAME,
                "x": list(plan.probe_xi_m), "z": list(plan.probe_z_m)},
               {"name": FORCE_PROBE, "kind": "force", "body": BODY_NAME}]
+    if plan.setup == "flume" and plan.family == "fr_l":   # the lid's share of the bow's force
+        probes.append({"name": LID_FORCE_PROBE, "kind": "force", "body": "lid"})
     return {
         "name": plan.name,
         "dx": plan.dx_m,
@@ -345,7 +374,10 @@ def case_document(plan: CasePlan, spec: dict) -> dict:
         "kernel": phys["kernel"],
         "gravity": [0.0, -g],
         "rho0": phys["rho0"],
-        "eos": {"gamma": phys["gamma"], "coef_sound": phys["coef_sound"]},
+        # the Fr_L flume's fastest water is the exit stream u_T, not the inflow's U: c0 from it
+        "eos": {"gamma": phys["gamma"], "coef_sound": phys["coef_sound"],
+                **({"c0": round(plan.c0_m_per_s, 6)} if plan.setup == "flume"
+                   and plan.family == "fr_l" else {})},
         "viscosity": dict(phys["viscosity"]),
         "scheme": scheme,
         **numerics,

@@ -36,4 +36,4 @@ def test_standard_tier_fits_the_night_at_the_finest_fr_l_resolution():
     finer = {**cfg, "resolution": {**cfg["resolution"],
                                    "fr_l_draft_over_dx": cfg["resolution"]["fr_l_draft_over_dx"] + 1}}
     assert cost_s(finer) > BUDGET_S   # one more particle across the Fr_L draft does not fit
-    assert cost_s(cfg) == pytest.approx(35511, abs=1)   # the figure in the config and README
+    assert cost_s(cfg) == pytest.approx(35155, abs=1)   # the figure in the config and README

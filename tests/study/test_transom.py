@@ -316,6 +316,98 @@ def test_flume_plan_geometry_on_whole_dx_and_the_towed_settling(quick):
         assert case.probes[0].frame == body.name and case.probes[1].body == body.name
 
 
+def _frl_flume_cases(config, **fr_l):
+    from sphcore.study.config import check_config
+
+    cfg = copy.deepcopy(config)
+    cfg["fr_l"].update({"setup": "flume", **fr_l})
+    return check_config(cfg), transom.study_cases(check_config(cfg))
+
+
+def test_fr_l_flume_plan_the_planing_bottom_from_the_inflow(quick):
+    """fr_l.setup: flume: every Fr_L case (the trim sweep's too) is the planing bottom entering
+    from the inflow at the still-water line, at the trim angle down to the transom's edge T below
+    it: the towed case's speed, depth, gauge and window; the wetted length T / tan(tau) on whole
+    dx; the towed flux U z_in leaving under the edge at u_T; the bow's pressure from Bernoulli; a
+    supercritical outflow with no level; c0 from u_T. The Fr_T cases and the towed Fr_L specs do
+    not change (their Snakemake params stay)."""
+    from sphcore.case import parse_case
+
+    cfg, cases = _frl_flume_cases(quick)
+    towed = transom.study_cases(quick)
+    assert "outflow_over_depth" not in towed["FrL1.00_trim4.0"]["family_config"]
+    for name, spec in cases.items():
+        if spec["family"] != "fr_l":
+            assert spec == towed[name]
+            continue
+        p, t = transom.plan_case(spec), transom.plan_case(towed[name])
+        assert p.setup == "flume" and t.setup == "towed"
+        for key in ("speed_m_per_s", "froude_l", "draft_m", "trim_deg", "depth_m", "probe_xi_m",
+                    "probe_z_m", "window_samples", "dx_m", "still_water_z_m", "transom_z_m"):
+            assert getattr(p, key) == getattr(t, key), (name, key)
+        H, T, U, dx = p.depth_m, p.draft_m, p.speed_m_per_s, p.dx_m
+        u_t = U * p.inflow_top_z_m / (H - T)
+        # the window: the towed one's, or later, once the start's depth error has left the gauge
+        # on the exit stream's slower characteristic u_T - sqrt(g (H - T))
+        settle = quick["fr_l"]["settle_probe_lengths"] * p.probe_xi_m[-1] / (u_t - math.sqrt(G * (H - T)))
+        assert p.ramp_s == 0.0 and p.window_s == pytest.approx(t.window_s)
+        assert p.window_start_s == pytest.approx(max(t.window_start_s - 0.5 * t.ramp_s, settle))
+        tan = math.tan(math.radians(p.trim_deg))
+        assert _whole(p.x_transom0_m, dx) and abs(p.x_transom0_m - T / tan) <= dx / 2 + 1e-12
+        assert p.body_length_m == p.x_transom0_m
+        assert p.inflow_top_z_m == pytest.approx(H - T + (p.x_transom0_m - dx / 2) * tan)
+        assert abs(p.inflow_top_z_m - H) <= dx * tan
+        assert p.inflow_speed_m_per_s == U
+        assert p.inflow_level_z_m == pytest.approx(H - T + (u_t**2 - U**2) / (2 * G))
+        assert p.inflow_level_z_m > p.inflow_top_z_m
+        assert p.c0_m_per_s == pytest.approx(quick["physics"]["coef_sound"] * u_t)
+        assert p.outflow_x_m - p.x_transom0_m >= p.probe_xi_m[-1] + H - 1e-9
+        assert _whole(p.outflow_x_m, dx) and math.isinf(p.reflection_arrival_s)
+        doc = yaml.safe_load(transom.case_yaml(p, spec))
+        case = parse_case(transom.case_yaml(p, spec))   # passes every sphcore check
+        assert case.eos.c0 == pytest.approx(p.c0_m_per_s, abs=1e-5)
+        inlet, outlet = case.open_boundaries
+        assert (inlet.kind, inlet.x) == ("inflow", 0.0) and inlet.velocity == (pytest.approx(U), 0.0)
+        assert inlet.z == (0.0, pytest.approx(p.inflow_top_z_m, abs=1e-6))
+        assert outlet.kind == "outflow" and outlet.level is None   # supercritical: nothing imposed
+        # the lid over the inflow's buffer and reserve is a body at rest, with its own force probe
+        body, lid = case.bodies
+        assert lid.box[0][1] == pytest.approx(p.inflow_top_z_m, abs=1e-6) and lid.box[1][0] == 0.0
+        assert lid.motion.velocity == (0.0, 0.0) and len(doc["walls"]) == 1
+        assert [(q.name, q.body) for q in case.probes[1:]] == [("drag", body.name), ("lid_drag", lid.name)]
+        assert body.motion.velocity == (0.0, 0.0) and body.trim_deg == 0.0
+        assert body.box[0] == (0.0, pytest.approx(H - T)) and body.aft_x == p.x_transom0_m
+        # the raked bottom meets the inflow's top at the bow and the edge at the transom
+        (px, pz), (nx, nz) = body.rake_face()
+        assert body.bow_rake.angle_deg == pytest.approx(p.trim_deg)
+        assert pz + px * nx / nz == pytest.approx(p.inflow_top_z_m, abs=1e-6)
+        assert (px, pz) == (pytest.approx(p.x_transom0_m - dx / 2), pytest.approx(H - T))
+        # no fluid above the bottom at t = 0: fluid under it, and behind the transom to the edge
+        under, behind = doc["fluid"]
+        assert behind["box"][1][1] == pytest.approx(H - T)
+        assert behind["velocity"][0] == pytest.approx(u_t, abs=1e-6)
+
+
+@pytest.mark.parametrize("edit, key", [({"fr_l": {"trim_deg": 0.0}}, "fr_l.trim_deg"),
+                                       ({"trim_sweep": {"trim_deg": [-2.0, 4.0]}}, "trim_sweep.trim_deg"),
+                                       ({"fr_l": {"depth_m": 1.5}}, "fr_l.depth_m")])
+def test_fr_l_flume_refuses_a_trim_without_a_rise_or_a_slow_stream_in_one_line(tmp_path, capsys, quick,
+                                                                              edit, key):
+    from sphcore.study.cost import main
+
+    cfg = copy.deepcopy(quick)
+    cfg["fr_l"]["setup"] = "flume"
+    for section, values in edit.items():
+        cfg[section].update(values)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(SystemExit) as err:
+        main([str(bad)])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert err.value.code == 2 and len(lines) == 1
+    assert lines[0].startswith(f"python -m sphcore.study.transom: error: {bad}: config: {key}: ")
+
+
 @pytest.mark.parametrize("edit, key", [({"setup": "flume-ish"}, "setup"),
                                        ({"flume": {"plate_over_draft": 4}}, "flume.plate_over_draft"),
                                        ({"flume": {"buffer_layers": 2}}, "flume.buffer_layers")])

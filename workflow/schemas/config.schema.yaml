@@ -35,8 +35,8 @@ properties:
     description: >
       towed: the Fr_T bodies towed through a still tank (the paper's set-up); flume: the Fr_T
       cases as Maki's backward-facing step, the water flowing past the body at rest between an
-      inflow and an outflow (sphcore.study.flume). The Fr_L cases and the still-water runs are
-      towed in both.
+      inflow and an outflow (sphcore.study.flume). The still-water runs are towed in both, the
+      Fr_L cases unless fr_l.setup is flume.
   flume:
     type: object
     additionalProperties: false
@@ -244,6 +244,15 @@ properties:
                probe_above_over_draft]
     properties:
       froude: {$ref: "#/$defs/froude_list", description: "Fr_L = U/sqrt(g L)"}
+      setup:
+        enum: [towed, flume]
+        default: towed
+        description: >
+          towed: the trimmed body towed through the Fr_L tank; flume: its planing bottom entering
+          from the inflow, the towed stream under a lid at the still-water line meeting it at the
+          spray root (sphcore.study.flume; needs trims > 0)
+      outflow_over_depth: {type: number, minimum: 0.5, default: 1.0,
+                           description: "flume: the outflow this many depths beyond the last gauge column"}
       transom_draft_m: {$ref: "#/$defs/positive"}
       trim_deg: {type: number, minimum: -10, maximum: 20}
       depth_m: {$ref: "#/$defs/positive"}
