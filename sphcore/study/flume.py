@@ -100,6 +100,38 @@ def layout(flume: dict, draft: float, probe_end: float, wavelength: float, end: 
     return plate, plate + whole(beyond)
 
 
+def step_plan(flume: dict, speed: float, depth: float, draft: float, probe_end: float,
+              wavelength: float, end: float, g: float, whole) -> tuple:
+    """(plate length, outflow x, U_in, the plan's flume keys, the outflow's reflection at the
+    step) of a Fr_T flume (:func:`layout`, :func:`inflow_speed`, :func:`inflow_level`,
+    :func:`outflow_reflection`); ``whole(length, up)`` rounds to whole dx."""
+    plate, x_out = layout(flume, draft, probe_end, wavelength, end, speed, depth, g,
+                          lambda v: whole(v, up=True))
+    u_in = inflow_speed(speed, depth, draft)
+    keys = {"setup": "flume", "inflow_speed_m_per_s": u_in, "outflow_x_m": x_out,
+            "inflow_level_z_m": inflow_level(speed, u_in, depth, draft, g)}
+    return plate, x_out, u_in, keys, outflow_reflection(flume, x_out - plate, speed, depth, g)
+
+
+def planing_plan(fam: dict, speed: float, depth: float, draft: float, trim_deg: float, dx: float,
+                 probe_end: float, window_start: float, g: float, whole) -> tuple:
+    """(transom x, outflow x, window start, u_T, the plan's flume keys) of a Fr_L flume: the
+    layout of :func:`planing_layout`; the outflow ``outflow_over_depth`` H beyond the last gauge
+    column ``probe_end``; the window from the towed case's start ``window_start`` or later, once
+    the start's depth error has left the gauge on the exit stream's slower characteristic,
+    ``settle_probe_lengths`` probe_end / (u_T - sqrt(g (H - T))); ``whole(length, up)`` rounds
+    to whole dx."""
+    x_t, _, rise = planing_layout(draft, trim_deg, dx, whole)
+    top, edge = depth - draft + rise, depth - draft
+    x_out = x_t + whole(probe_end + fam.get("outflow_over_depth", 1.0) * depth, up=True)
+    u_t = planing_exit_speed(speed, top, edge)
+    slow = u_t - math.sqrt(g * edge)
+    start = max(window_start, fam["settle_probe_lengths"] * probe_end / slow)
+    keys = {"setup": "flume", "inflow_speed_m_per_s": speed, "outflow_x_m": x_out,
+            "inflow_level_z_m": planing_inflow_level(speed, top, edge, g), "inflow_top_z_m": top}
+    return x_t, x_out, start, u_t, keys
+
+
 def radiating(flume: dict) -> bool:
     """Whether the outflow radiates long waves (``flume.outflow: radiating``; sphcore.openbc)."""
     return flume.get("outflow", "fixed") == "radiating"

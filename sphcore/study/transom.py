@@ -256,35 +256,22 @@ def plan_case(spec: dict) -> CasePlan:
     probe_xi = _probe_columns(probes["first_xi_over_dx"] * dx, probe_len,
                               probes["spacing_over_dx"] * dx)
 
-    froude_length, fastest = body_l, speed
+    froude_length, fastest, whole = body_l, speed, (lambda v, up=False: whole_dx(v, dx, up))
     if flume and family == "fr_l":   # the planing bottom from the inflow (x = 0) to the transom
-        from sphcore.study import flume as F
+        from sphcore.study.flume import planing_plan
 
-        x_t, _, rise = F.planing_layout(draft, float(spec["trim_deg"]), dx,
-                                        lambda v: whole_dx(v, dx))
-        top, edge_z = depth - draft + rise, depth - draft
-        x_out = x_t + whole_dx(probe_xi[-1] + fam.get("outflow_over_depth", 1.0) * depth, dx,
-                               up=True)
-        body_l, tank_length, x_transom0, bow_x0, travel = x_t, x_out, x_t, 0.0, 0.0
-        fastest = F.planing_exit_speed(speed, top, edge_z)
-        # the start's depth error leaves the gauge on the exit stream's slower characteristic
-        slow = fastest - math.sqrt(g * edge_z)
-        window_start = max(window_start, fam["settle_probe_lengths"] * probe_xi[-1] / slow)
+        body_l, x_out, window_start, fastest, flume_keys = planing_plan(
+            fam, speed, depth, draft, float(spec["trim_deg"]), dx, probe_xi[-1], window_start, g,
+            whole)
         end = window_start + window_travel / speed
-        flume_keys = {"setup": "flume", "inflow_speed_m_per_s": speed, "outflow_x_m": x_out,
-                      "inflow_level_z_m": F.planing_inflow_level(speed, top, edge_z, g),
-                      "inflow_top_z_m": top}
+        tank_length, x_transom0, bow_x0, travel = x_out, body_l, 0.0, 0.0
         arrival = math.inf   # U > sqrt(g H): no long wave travels back from the outflow
     elif flume:   # the body at rest from the inflow (x = 0) to the transom, the stream past it
-        from sphcore.study import flume as F
+        from sphcore.study.flume import step_plan
 
-        body_l, x_out = F.layout(spec["flume"], draft, probe_xi[-1], wavelength, end, speed,
-                                 depth, g, lambda v: whole_dx(v, dx, up=True))
+        body_l, x_out, fastest, flume_keys, arrival = step_plan(
+            spec["flume"], speed, depth, draft, probe_xi[-1], wavelength, end, g, whole)
         tank_length, x_transom0, bow_x0, travel = x_out, body_l, 0.0, 0.0
-        u_in = fastest = F.inflow_speed(speed, depth, draft)
-        flume_keys = {"setup": "flume", "inflow_speed_m_per_s": u_in, "outflow_x_m": x_out,
-                      "inflow_level_z_m": F.inflow_level(speed, u_in, depth, draft, g)}
-        arrival = F.outflow_reflection(spec["flume"], x_out - x_transom0, speed, depth, g)
     else:
         aft = whole_dx(fam["aft_margin_over_draft"] * draft, dx, up=True)
         fore = max(fam["fore_margin_over_depth"] * depth,
