@@ -183,7 +183,8 @@ def _linear_claims(table, unc, tol) -> list[dict]:
 
 def rooster_tail(profile: pd.DataFrame) -> dict:
     """The mean surface's highest column (``zeta_mean_m``, about still water): its height and
-    position [m]; ``where``: "inside" the gauge (a crest), "transom" (on the first
+    position [m]; ``where``: "inside" the gauge (a crest where it stands above still water),
+    "transom" (on the first
     EDGE_COLUMNS columns: the surface only falls from the transom) or "end" (on the last: it
     still rises); and the gauge's reach [m]."""
     zeta = profile["zeta_mean_m"].to_numpy()
@@ -193,6 +194,12 @@ def rooster_tail(profile: pd.DataFrame) -> dict:
              else "inside")
     return {"height_m": float(zeta[k]), "xi_m": float(xi[k]), "where": where,
             "reach_m": float(xi[-1])}
+
+
+def is_crest(tail: dict) -> bool:
+    """Whether a :func:`rooster_tail` is a crest: inside the gauge and above still water (a bump
+    inside a stream depressed below still water, as a supercritical tank leaves it, is none)."""
+    return tail["where"] == "inside" and tail["height_m"] > 0.0
 
 
 def _rooster_claims(table, tails: dict, trim: float, crest_costs: dict) -> list[dict]:
@@ -212,14 +219,16 @@ def _rooster_claims(table, tails: dict, trim: float, crest_costs: dict) -> list[
                          f"xi {tails[r['case']]['xi_m']:.2f} m" for r in rows))))]
     for r in rows:
         t = tails[r["case"]]
-        if t["where"] == "inside":
+        if is_crest(t):
             text = (f"highest mean column {t['height_m'] * 100:.1f} cm at xi {t['xi_m']:.2f} m, "
                     f"inside the gauge (reach {t['reach_m']:.2f} m)")
             numbers = "agree"
         else:
             c = crest_costs.get(r["case"], {})
             shape = ("still rises at the gauge's end" if t["where"] == "end"
-                     else "only falls from the transom")
+                     else "only falls from the transom" if t["where"] == "transom"
+                     else f"stays below still water (highest {t['height_m'] * 100:.1f} cm at xi "
+                          f"{t['xi_m']:.2f} m)")
             text = (f"the mean surface {shape}: reach {t['reach_m']:.2f} m; "
                     f"the linear first crest of deep water (a length scale, not a prediction: "
                     f"this tank is supercritical, Fr_H {r['depth_froude']:.1f}, with no steady "

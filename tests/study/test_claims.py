@@ -144,3 +144,9 @@ def test_rooster_tail_growth_and_the_cost_of_reaching_the_crest():
     row = result.loc[f"the {name} gauge reaches the first crest"]
     assert row["verdict"] == "disagrees"
     assert "still rises" in row["evidence"] and "particle-steps" in row["evidence"]
+    # a highest column inside the gauge but below still water (a bump in the stream that leaves
+    # a dry transom in a supercritical tank) is no crest
+    tails[name] = {**tails[name], "where": "inside", "height_m": -0.057, "xi_m": 1.28}
+    row = claims.check_claims(table, None, tails, TOL, 4.0, costs).set_index("claim").loc[
+        f"the {name} gauge reaches the first crest"]
+    assert row["verdict"] == "disagrees" and "stays below still water" in row["evidence"]
